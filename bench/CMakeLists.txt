@@ -1,0 +1,10 @@
+find_package(benchmark REQUIRED)
+
+# A Google Benchmark program; never registered as a test.
+function(marsupial_bench name)
+  cmake_parse_arguments(arg "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_DEPS} benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE MARSUPIAL_SHARED_DATA_DIR="${MARSUPIAL_SHARED_DATA_DIR}")
+  marsupial_warnings(${name})
+endfunction()

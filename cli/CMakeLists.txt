@@ -1,0 +1,15 @@
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(fmt REQUIRED)
+
+# The subcommands as a library, so tests can call them in-process.
+marsupial_module(cli
+  SOURCES
+    src/command.cpp
+  PUBLIC_DEPS CLI11::CLI11 marsupial::mission
+  PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
+
+add_executable(marsupial src/main.cpp)
+target_compile_definitions(marsupial PRIVATE MARSUPIAL_VERSION="${PROJECT_VERSION}")
+target_link_libraries(marsupial PRIVATE marsupial::cli)
+marsupial_warnings(marsupial)

@@ -1,0 +1,49 @@
+// The marsupial executable: parses the command line and maps failures to exit statuses.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "marsupial/cli/command.hpp"
+#include "marsupial/cli/commands.hpp"
+#include "marsupial/mission/input_error.hpp"
+
+namespace {
+
+constexpr const char* kVersion = MARSUPIAL_VERSION;
+
+int BadInput(const std::string& message) {
+  std::cerr << "marsupial: error: " << message << "\n";
+  return static_cast<int>(marsupial::cli::ExitCode::kBadInput);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using marsupial::cli::ExitCode;
+  CLI::App app{"marsupial: plan, simulate and evaluate tethered UAV-UGV robots", "marsupial"};
+  app.set_version_flag("--version", std::string("marsupial ") + kVersion);
+  app.require_subcommand(1);
+  app.fallthrough(false);
+
+  marsupial::cli::CommandStatus status;
+
+  marsupial::cli::InstallStopHandlers();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return BadInput(e.what());
+  } catch (const marsupial::InputError& e) {
+    return BadInput(e.what());
+  } catch (const std::exception& e) {
+    return BadInput(e.what());
+  }
+  if (marsupial::cli::StopRequested()) return static_cast<int>(marsupial::cli::StopExitCode());
+  return static_cast<int>(status.code);
+}

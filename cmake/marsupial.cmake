@@ -1,0 +1,39 @@
+# Helpers shared by every module, test and benchmark.
+
+# Warnings for one of marsupial's own targets.
+function(marsupial_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(MARSUPIAL_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# A module library marsupial::<name> with public headers under <name>/include.
+function(marsupial_module name)
+  cmake_parse_arguments(arg "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(marsupial_${name} ${arg_SOURCES})
+  add_library(marsupial::${name} ALIAS marsupial_${name})
+  target_include_directories(marsupial_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(marsupial_${name} PUBLIC ${arg_PUBLIC_DEPS} PRIVATE ${arg_PRIVATE_DEPS})
+  marsupial_warnings(marsupial_${name})
+endfunction()
+
+# A GoogleTest executable registered with ctest under the given label (unit or long).
+function(marsupial_test name)
+  cmake_parse_arguments(arg "" "LABEL;TIMEOUT" "SOURCES;DEPS" ${ARGN})
+  if(NOT arg_LABEL)
+    set(arg_LABEL unit)
+  endif()
+  if(NOT arg_TIMEOUT)
+    set(arg_TIMEOUT 300)
+  endif()
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_DEPS} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name}
+    PRIVATE MARSUPIAL_SHARED_DATA_DIR="${MARSUPIAL_SHARED_DATA_DIR}"
+            MARSUPIAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+            MARSUPIAL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  marsupial_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS ${arg_LABEL} TIMEOUT ${arg_TIMEOUT})
+endfunction()

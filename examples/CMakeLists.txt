@@ -1,0 +1,7 @@
+# Numbered examples, one idea each; .ci/run runs every one of them.
+function(marsupial_example name)
+  cmake_parse_arguments(arg "" "" "DEPS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${arg_DEPS})
+  marsupial_warnings(${name})
+endfunction()
