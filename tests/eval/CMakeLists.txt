@@ -1,0 +1,1 @@
+marsupial_test(eval_report_test SOURCES report_test.cpp DEPS marsupial::eval LABEL unit)
