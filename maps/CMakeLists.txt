@@ -1,0 +1,10 @@
+find_package(octomap REQUIRED)
+find_package(fcl REQUIRED)
+
+marsupial_module(maps
+  SOURCES
+    src/box.cpp
+    src/occupancy_map.cpp
+    src/octree_file.cpp
+  PUBLIC_DEPS Eigen3::Eigen marsupial::mission
+  PRIVATE_DEPS octomap fcl)

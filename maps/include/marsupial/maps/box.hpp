@@ -1,0 +1,36 @@
+// Box: an axis-aligned box in the world frame W, the shape of workspaces and field extents.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+namespace marsupial::maps {
+
+/// An axis-aligned box [min, max] in the world frame [m]; empty when any max < min.
+struct Box {
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();  ///< Lower corner [m].
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();  ///< Upper corner [m].
+
+  /// True when `p` lies inside or on the boundary.
+  bool Contains(const Eigen::Vector3d& p) const;
+  /// True when any max < min.
+  bool IsEmpty() const;
+  /// max - min [m].
+  Eigen::Vector3d Size() const { return max - min; }
+  /// The box grown by `margin` on every side [m].
+  Box Inflated(double margin) const;
+  /// The smallest box holding this one and `p`.
+  Box Including(const Eigen::Vector3d& p) const;
+  /// The intersection of two boxes (may be empty).
+  Box Intersection(const Box& other) const;
+  /// The point of the box nearest to `p`.
+  Eigen::Vector3d Clamp(const Eigen::Vector3d& p) const;
+  /// Throws InputError (field `name`) unless all corners are finite and min <= max.
+  void Validate(const std::string& name = "box") const;
+
+  /// The empty box, the identity of Including.
+  static Box Empty();
+};
+
+}  // namespace marsupial::maps
