@@ -3,6 +3,17 @@ find_package(yaml-cpp REQUIRED)
 marsupial_module(mission
   SOURCES
     src/atomic_file.cpp
+    src/box3.cpp
+    src/field_check.cpp
+    src/goal_config.cpp
     src/input_error.cpp
+    src/map_config.cpp
+    src/optimizer_config.cpp
+    src/planner_config.cpp
+    src/robot_config.cpp
+    src/scenario.cpp
+    src/sim_config.cpp
+    src/start_config.cpp
+    src/tether_config.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS yaml-cpp)

@@ -36,4 +36,9 @@ InputError InputError::WithSource(const std::string& source, int line) const {
   return InputError(source, line_ > 0 ? line_ : line, field_, value_, rule_);
 }
 
+InputError InputError::WithFieldPrefix(const std::string& prefix) const {
+  if (prefix.empty()) return *this;
+  return InputError(source_, line_, field_.empty() ? prefix : prefix + "." + field_, value_, rule_);
+}
+
 }  // namespace marsupial

@@ -22,6 +22,8 @@ class InputError : public std::runtime_error {
 
   /// The same error attributed to `source` (and `line` when this one has none).
   InputError WithSource(const std::string& source, int line = 0) const;
+  /// The same error with its field placed inside block `prefix` ("step" -> "sim.step").
+  InputError WithFieldPrefix(const std::string& prefix) const;
 
  private:
   std::string source_;

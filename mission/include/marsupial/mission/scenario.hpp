@@ -1,0 +1,50 @@
+// Scenario: everything one planning and simulation run needs, as plain data.
+#pragma once
+
+#include <cstdint>
+
+#include "marsupial/mission/box3.hpp"
+#include "marsupial/mission/goal_config.hpp"
+#include "marsupial/mission/map_config.hpp"
+#include "marsupial/mission/optimizer_config.hpp"
+#include "marsupial/mission/planner_config.hpp"
+#include "marsupial/mission/robot_config.hpp"
+#include "marsupial/mission/sim_config.hpp"
+#include "marsupial/mission/start_config.hpp"
+#include "marsupial/mission/tether_config.hpp"
+
+namespace marsupial {
+
+/// A scenario: map, workspace, start, goal, robots, tether, planner, optimiser, simulator, seed.
+struct Scenario {
+  MapConfig map{};
+  Box3 workspace{};  ///< Where the UAV may fly and the planner samples [m].
+  StartConfig start{};
+  GoalConfig goal{};
+  RobotConfig robot{};
+  TetherConfig tether{};
+  PlannerConfig planner{};
+  OptimizerConfig optimizer{};
+  SimConfig sim{};
+  std::uint64_t seed = 0;  ///< Seed of every random choice in the run.
+
+  /// Validates every block (errors name it: "sim.step") and the rules that join blocks:
+  /// tether.max_length and the initial tether fit on the drum.
+  void Validate() const;
+};
+
+template <class V>
+void VisitFields(Scenario& c, V&& v) {
+  v("map", c.map);
+  v("workspace", c.workspace);
+  v("start", c.start);
+  v("goal", c.goal);
+  v("robot", c.robot);
+  v("tether", c.tether);
+  v("planner", c.planner);
+  v("optimizer", c.optimizer);
+  v("sim", c.sim);
+  v("seed", c.seed);
+}
+
+}  // namespace marsupial

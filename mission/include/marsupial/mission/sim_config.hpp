@@ -1,0 +1,148 @@
+// SimConfig: how the simulator steps, tracks a mission, controls the robots and records.
+#pragma once
+
+#include <array>
+#include <string_view>
+#include <utility>
+
+#include "marsupial/mission/enum_names.hpp"
+
+namespace marsupial {
+
+/// Tether physics backend.
+enum class TetherBackend {
+  kOde,    ///< ODE bodies and joints stepped by QuickStep (the reference's approach).
+  kExact,  ///< Direct linear-time solve of the chain.
+};
+
+template <>
+struct EnumNames<TetherBackend> {
+  static constexpr std::array<std::pair<TetherBackend, std::string_view>, 2> kNames{{
+      {TetherBackend::kOde, "ode"},
+      {TetherBackend::kExact, "exact"},
+  }};
+};
+
+/// Where the winch's target length comes from.
+enum class WinchMode {
+  kRtta,  ///< rtta_k x current outlet-to-UAV distance.
+  kPtr,   ///< The mission's planned lengths.
+};
+
+template <>
+struct EnumNames<WinchMode> {
+  static constexpr std::array<std::pair<WinchMode, std::string_view>, 2> kNames{{
+      {WinchMode::kRtta, "rtta"},
+      {WinchMode::kPtr, "ptr"},
+  }};
+};
+
+/// Cascaded UAV controller: position error -> velocity command -> acceleration -> thrust.
+struct UavControllerGains {
+  double position = 1.0;   ///< Velocity command per position error [1/s], > 0.
+  double velocity = 4.0;   ///< Acceleration command per velocity error [1/s], > 0.
+  double attitude = 40.0;  ///< Angular acceleration per attitude error [1/s^2], > 0.
+  double rate = 12.0;      ///< Angular acceleration per body-rate error [1/s], > 0.
+  double yaw = 1.0;        ///< Yaw-rate command per yaw error [1/s], > 0.
+
+  /// Throws InputError naming the first gain that is not finite and positive.
+  void Validate() const;
+};
+
+template <class V>
+void VisitFields(UavControllerGains& c, V&& v) {
+  v("position", c.position);
+  v("velocity", c.velocity);
+  v("attitude", c.attitude);
+  v("rate", c.rate);
+  v("yaw", c.yaw);
+}
+
+/// UGV controller: position and heading errors -> velocity commands.
+struct UgvControllerGains {
+  double position = 1.0;  ///< Velocity command per position error [1/s], > 0.
+  double yaw = 1.0;       ///< Yaw-rate command per heading error [1/s], > 0.
+
+  /// Throws InputError naming the first gain that is not finite and positive.
+  void Validate() const;
+};
+
+template <class V>
+void VisitFields(UgvControllerGains& c, V&& v) {
+  v("position", c.position);
+  v("yaw", c.yaw);
+}
+
+/// Winch controller: length error -> payout rate command.
+struct WinchControllerGains {
+  double length = 2.0;  ///< Payout rate per length error [1/s], > 0.
+
+  /// Throws InputError unless the gain is finite and positive.
+  void Validate() const;
+};
+
+template <class V>
+void VisitFields(WinchControllerGains& c, V&& v) {
+  v("length", c.length);
+}
+
+/// The controllers' gains.
+struct ControllerGains {
+  UavControllerGains uav{};
+  UgvControllerGains ugv{};
+  WinchControllerGains winch{};
+
+  /// Validates each block; errors name it ("uav.position").
+  void Validate() const;
+};
+
+template <class V>
+void VisitFields(ControllerGains& c, V&& v) {
+  v("uav", c.uav);
+  v("ugv", c.ugv);
+  v("winch", c.winch);
+}
+
+/// The simulator's configuration: the `sim` block of a scenario.
+struct SimConfig {
+  TetherBackend backend = TetherBackend::kOde;  ///< Tether physics.
+  double step_s = 0.001;                        ///< Physics step [s], > 0.
+  int ode_iterations = 50;                      ///< QuickStep iterations (ode backend), >= 1.
+  WinchMode winch_mode = WinchMode::kRtta;      ///< Source of the winch's target length.
+  double rtta_k = 1.05;  ///< rtta: target length = k x outlet-to-UAV distance, >= 1.
+  /// A target length below the straight distance d is raised to d x (1 + margin), >= 0.
+  double short_length_margin = 0.02;
+  double uav_tolerance = 0.15;        ///< UAV waypoint reached within this 3D distance [m], > 0.
+  double ugv_tolerance = 0.15;        ///< UGV waypoint reached within this 2D distance [m], > 0.
+  double tether_tolerance = 0.5;      ///< Tether length reached within this [m], > 0.
+  double waypoint_timeout_s = 120.0;  ///< A waypoint not reached in this time is missed [s], > 0.
+  double robot_rate_hz = 20.0;        ///< Rows per second of uav.csv, ugv.csv [Hz], > 0.
+  double tether_rate_hz = 5.0;        ///< Recorded tether shapes per second [Hz], > 0.
+  bool realtime = false;              ///< Pace the run to the wall clock.
+  double max_sim_time_s = 14400.0;  ///< The run stops (timed out) at this simulated time [s], > 0.
+  ControllerGains gains{};          ///< Controller gains.
+
+  /// Throws InputError naming the first field that breaks its rule.
+  void Validate() const;
+};
+
+template <class V>
+void VisitFields(SimConfig& c, V&& v) {
+  v("backend", c.backend);
+  v("step", c.step_s);
+  v("ode_iterations", c.ode_iterations);
+  v("winch_mode", c.winch_mode);
+  v("rtta_k", c.rtta_k);
+  v("short_length_margin", c.short_length_margin);
+  v("uav_tolerance", c.uav_tolerance);
+  v("ugv_tolerance", c.ugv_tolerance);
+  v("tether_tolerance", c.tether_tolerance);
+  v("waypoint_timeout", c.waypoint_timeout_s);
+  v("robot_rate", c.robot_rate_hz);
+  v("tether_rate", c.tether_rate_hz);
+  v("realtime", c.realtime);
+  v("max_sim_time", c.max_sim_time_s);
+  v("gains", c.gains);
+}
+
+}  // namespace marsupial

@@ -1,0 +1,8 @@
+foreach(name box3 goal_config map_config optimizer_config planner_config robot_config scenario
+             sim_config start_config tether_config)
+  marsupial_test(mission_${name}_test SOURCES ${name}_test.cpp DEPS marsupial::mission LABEL unit)
+endforeach()
+
+marsupial_test(mission_field_check_test SOURCES field_check_test.cpp DEPS marsupial::mission
+               LABEL unit)
+target_include_directories(mission_field_check_test PRIVATE ${PROJECT_SOURCE_DIR}/mission/src)
