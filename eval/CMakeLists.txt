@@ -20,7 +20,8 @@ add_custom_command(
 marsupial_module(eval
   SOURCES
     src/report.cpp
+    src/statistics.cpp
     ${report_assets}
-  PUBLIC_DEPS marsupial::mission
+  PUBLIC_DEPS marsupial::mission Eigen3::Eigen
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 target_include_directories(marsupial_eval PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
