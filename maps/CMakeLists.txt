@@ -4,6 +4,7 @@ find_package(fcl REQUIRED)
 marsupial_module(maps
   SOURCES
     src/box.cpp
+    src/distance_field.cpp
     src/occupancy_map.cpp
     src/octree_file.cpp
   PUBLIC_DEPS Eigen3::Eigen marsupial::mission

@@ -12,8 +12,6 @@
 #include <sstream>
 #include <system_error>
 
-#include <octomap/AbstractOcTree.h>
-
 #include "marsupial/mission/input_error.hpp"
 
 namespace marsupial::maps::detail {
@@ -241,18 +239,19 @@ std::unique_ptr<octomap::OcTree> ReadOctreeBytes(const std::string& bytes,
     Fail(source, "data", "0 occupied voxels", "empty map: at least one occupied voxel is needed");
   }
 
-  // The bytes are known good: let OctoMap build the tree from them.
+  // The bytes are known good: let OctoMap build the tree from its data section.
   std::istringstream stream(bytes);
+  stream.seekg(static_cast<std::streamoff>(header.data_begin));
+  auto tree = std::make_unique<octomap::OcTree>(header.resolution);
   if (header.format == Format::kBinary) {
-    auto tree = std::make_unique<octomap::OcTree>(header.resolution);
-    if (!tree->readBinary(stream)) Fail(source, "data", "", "OctoMap could not read the tree");
-    return tree;
+    tree->readBinaryData(stream);
+  } else {
+    tree->readData(stream);
   }
-  std::unique_ptr<octomap::AbstractOcTree> abstract(octomap::AbstractOcTree::read(stream));
-  auto* tree = dynamic_cast<octomap::OcTree*>(abstract.get());
-  if (tree == nullptr) Fail(source, "data", "", "OctoMap could not read the tree");
-  abstract.release();
-  return std::unique_ptr<octomap::OcTree>(tree);
+  if (!stream || tree->size() != header.size) {
+    Fail(source, "data", "", "OctoMap could not read the tree");
+  }
+  return tree;
 }
 
 std::unique_ptr<octomap::OcTree> ReadOctreeFile(const std::filesystem::path& path) {
