@@ -1,0 +1,132 @@
+// ExactChain: a tether of rigid rod elements joined by ball joints, stepped by a linear-time solve.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "marsupial/mission/tether_config.hpp"
+
+namespace marsupial::sim {
+
+/// Physical and numerical parameters of the exact chain, SI units.
+struct ExactChainParams {
+  double linear_density = 0.01 / 0.15;  ///< Mass per length [kg/m], > 0.
+  double radius = 0.004;                ///< Capsule radius [m], > 0 (inertia).
+  double joint_damping = 0.05;    ///< Inner joints, on relative angular velocity [N m s/rad], >= 0.
+  double joint_stiffness = 0.01;  ///< Inner joints, bending about straight [N m/rad], >= 0.
+  /// Drag on each element's velocity per length [N s/m^2], >= 0; zero at rest, so it leaves
+  /// equilibria unchanged (a settling aid; 0 in simulations).
+  double drag = 0.0;
+  double element_length = 0.15;  ///< Nominal element length [m], > 0.
+  /// The element at end A merges into its neighbour below this times element_length, in (0, 1).
+  double min_element_ratio = 0.5;
+  /// The element at end A splits off an element_length piece above this, >= 1 + min ratio.
+  double max_element_ratio = 2.0;
+  double step_safety = 0.8;  ///< Fraction of the tension stability limit used as step, in (0, 1].
+  Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -kGravity);  ///< [m/s^2].
+
+  /// Throws InputError naming the first field that breaks its rule.
+  void Validate() const;
+};
+
+/// The parameters of a tether as configured for the simulator.
+ExactChainParams ExactChainParamsFrom(const TetherConfig& tether);
+
+/// The motion of one end body at the chain's anchor over one call of Step, world frame W.
+struct ChainEnd {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< Anchor position at the start [m].
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();  ///< Anchor velocity at the start [m/s].
+  /// Anchor acceleration from everything but the tether (gravity, thrust, wheels) [m/s^2].
+  Eigen::Vector3d a_W = Eigen::Vector3d::Zero();
+  /// Anchor velocity change per unit impulse applied at the anchor [1/kg]: the inverse of the
+  /// body's effective mass there, (1/m) I - [r]x I_W^-1 [r]x; zero for an end held on its path.
+  Eigen::Matrix3d mobility = Eigen::Matrix3d::Zero();
+};
+
+enum class ChainStepStatus {
+  kOk,        ///< Stepped; joints closed.
+  kDiverged,  ///< The state became non-finite or a joint opened; the chain is unusable.
+};
+
+/// What one call of Step did.
+struct ChainStepResult {
+  ChainStepStatus status = ChainStepStatus::kOk;
+  Eigen::Vector3d f_W_a = Eigen::Vector3d::Zero();  ///< Mean force of the tether on end A [N].
+  Eigen::Vector3d f_W_b = Eigen::Vector3d::Zero();  ///< Mean force of the tether on end B [N].
+  int substeps = 0;                                 ///< Solves done.
+  double step_s = 0.0;                              ///< Step used by each solve [s].
+  double max_gap = 0.0;                             ///< Largest joint gap after the step [m].
+};
+
+/// A chain of N capsules (end A = element 0's first joint, end B = element N-1's last joint).
+///
+/// Each step solves, in O(N), one block-banded system in the element angular velocities and the
+/// joint impulses (Baraff 1996, linear-time dynamics using Lagrange multipliers, specialised to a
+/// chain), with implicit joint damping and drag and with the end bodies' mobility included, then
+/// projects the positions back onto the joint constraints.
+class ExactChain {
+ public:
+  /// A chain at rest through `p_W_joints` (N + 1 points, end A first); throws InputError for bad
+  /// parameters, fewer than two points or coincident points.
+  ExactChain(const ExactChainParams& params, const std::vector<Eigen::Vector3d>& p_W_joints);
+
+  /// Advances by `dt` [s] > 0, sub-stepping below the stability limit; `payout_rate` [m/s] grows
+  /// (or, negative, shrinks) the tether at end A.
+  ChainStepResult Step(double dt, const ChainEnd& a, const ChainEnd& b, double payout_rate = 0.0);
+
+  /// Largest stable step for the tensions of the last solve, times step_safety [s].
+  double StableStep() const;
+
+  int size() const { return static_cast<int>(l_.size()); }  ///< Elements.
+  double length() const;                                    ///< Total length [m].
+  const ExactChainParams& params() const { return params_; }
+
+  /// Joint j in [0, N] as placed by its elements (j = 0 and N: the anchors) [m].
+  Eigen::Vector3d JointPosition(int j) const;
+  /// Constraint force at joint j during the last solve, on the element after it [N].
+  const Eigen::Vector3d& JointForce(int j) const { return force_[j]; }
+  double Tension(int j) const { return force_[j].norm(); }  ///< [N].
+
+  const Eigen::Vector3d& center(int i) const { return c_[i]; }    ///< Element centre [m].
+  const Eigen::Vector3d& velocity(int i) const { return v_[i]; }  ///< Centre velocity [m/s].
+  const Eigen::Vector3d& angular_velocity(int i) const { return w_[i]; }  ///< [rad/s].
+  const Eigen::Quaterniond& orientation(int i) const { return q_[i]; }    ///< Axis = body z.
+  double element_length(int i) const { return l_[i]; }                    ///< [m].
+  double mass(int i) const { return m_[i]; }                              ///< [kg].
+  Eigen::Vector3d axis(int i) const;  ///< Unit vector from the element's first to last joint.
+
+  /// Sets an element's velocity; the next step removes what breaks the joints.
+  void SetVelocity(int i, const Eigen::Vector3d& v_W, const Eigen::Vector3d& w_W);
+
+  double KineticEnergy() const;    ///< [J].
+  double PotentialEnergy() const;  ///< Gravity plus joint springs [J].
+
+ private:
+  void SubStep(double h, double payout_rate);
+  void UpdateInertia(int i);
+  void Project();
+  void SplitOrMerge();
+  void ComputeGaps();
+
+  ExactChainParams params_;
+  // Elements, end A first.
+  std::vector<Eigen::Vector3d> c_, v_, w_;
+  std::vector<Eigen::Quaterniond> q_;
+  std::vector<double> l_, m_, inertia_t_, inertia_a_;
+  // Joint forces of the last solve [N], N + 1 entries.
+  std::vector<Eigen::Vector3d> force_;
+  // End anchors during a Step.
+  struct EndState {
+    Eigen::Vector3d p, v, a;
+    Eigen::Matrix3d mobility;
+  };
+  EndState end_a_{}, end_b_{};
+  // Workspace of the banded solve (2N + 1 blocks) and the projection (N + 1 blocks).
+  std::vector<Eigen::Matrix3d> diag_, dinv_, lower_, axis_outer_;
+  std::vector<Eigen::Vector3d> rhs_, sol_, gap_, a_axis_, torque_;
+  std::vector<double> band2_, minv_;
+};
+
+}  // namespace marsupial::sim
