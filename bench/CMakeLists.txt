@@ -8,3 +8,5 @@ function(marsupial_bench name)
   target_compile_definitions(${name} PRIVATE MARSUPIAL_SHARED_DATA_DIR="${MARSUPIAL_SHARED_DATA_DIR}")
   marsupial_warnings(${name})
 endfunction()
+
+marsupial_bench(catenary_bench SOURCES catenary_bench.cpp DEPS marsupial::catenary)
