@@ -71,6 +71,14 @@ OccupancyMap OccupancyMap::Load(const std::filesystem::path& path, const MapOpti
   return OccupancyMap(MakeImpl(std::move(tree), options));
 }
 
+OccupancyMap OccupancyMap::FromBytes(const std::string& bytes,
+                                     const std::string& source,
+                                     const MapOptions& options) {
+  options.Validate();
+  std::shared_ptr<octomap::OcTree> tree = detail::ReadOctreeBytes(bytes, source);
+  return OccupancyMap(MakeImpl(std::move(tree), options));
+}
+
 OccupancyMap OccupancyMap::Empty(double resolution, const MapOptions& options) {
   options.Validate();
   if (!ValidResolution(resolution)) {

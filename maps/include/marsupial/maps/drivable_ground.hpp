@@ -30,8 +30,9 @@ enum class GroundSource { kTraversabilityMap, kDerived };
 class Ground {
  public:
   /// Every occupied voxel of a traversability map (`<map>_traversability.bt`) is a surface cell;
-  /// per column, only the tops of vertical runs count.
-  static Ground FromTraversabilityMap(const OccupancyMap& traversability);
+  /// per column, only the tops of vertical runs count. options.max_step sets HeightBelow's slack.
+  static Ground FromTraversabilityMap(const OccupancyMap& traversability,
+                                      const GroundOptions& options = {});
   /// Derived from a full map: per column, the top of the lowest run of occupied voxels with
   /// options.ugv_height of non-occupied space above it; then only the largest region connected
   /// through neighbouring columns whose heights differ by at most options.max_step is kept.
@@ -57,6 +58,9 @@ class Ground {
   GroundSource source() const { return source_; }
   /// Bounding box of the surface cells' top faces (z min..max of the heights) [m].
   const Box& bounds() const { return bounds_; }
+  /// A flat surface at height z [m] over `box`'s (x, y) extent, on a grid of `resolution` [m].
+  static Ground Flat(const Box& box, double z, double resolution);
+
   /// The surface voxels' centres [m], one per surface cell.
   std::vector<Eigen::Vector3d> SurfaceVoxelCentres() const;
 

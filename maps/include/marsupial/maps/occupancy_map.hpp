@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -45,6 +46,10 @@ class OccupancyMap {
   /// "file", "header" or "data") for a missing file, a non-octree, truncated or corrupt data,
   /// or a map with no occupied voxel.
   static OccupancyMap Load(const std::filesystem::path& path, const MapOptions& options = {});
+  /// The same checks and reading over a file's contents in memory; `source` names them in errors.
+  static OccupancyMap FromBytes(const std::string& bytes,
+                                const std::string& source,
+                                const MapOptions& options = {});
   /// A map from the centres of finest voxels [m] at `resolution` [m]; for tests and built-in
   /// worlds.
   static OccupancyMap FromVoxels(double resolution,

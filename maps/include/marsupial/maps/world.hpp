@@ -47,4 +47,13 @@ World MakeWorld(OccupancyMap map,
                 const Box& workspace,
                 const WorldOptions& options = {});
 
+/// Flat ground at z = 0 over the workspace and no obstacles, on a grid of `resolution` [m].
+World MakeFlatWorld(const Box& workspace,
+                    double resolution = 0.05,
+                    const WorldOptions& options = {});
+
+/// `<stem>_obstacles.bt` and `<stem>_traversability.bt` beside `map_path`.
+std::filesystem::path ObstaclesPathFor(const std::filesystem::path& map_path);
+std::filesystem::path TraversabilityPathFor(const std::filesystem::path& map_path);
+
 }  // namespace marsupial::maps
