@@ -10,10 +10,13 @@ marsupial_module(mission
     src/map_config.cpp
     src/optimizer_config.cpp
     src/planner_config.cpp
+    src/reference_queries.cpp
     src/robot_config.cpp
     src/scenario.cpp
+    src/scenario_io.cpp
     src/sim_config.cpp
     src/start_config.cpp
     src/tether_config.cpp
+    src/yaml_document.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS yaml-cpp)

@@ -12,9 +12,12 @@ std::string Format(const std::string& source,
   std::string out = source;
   if (line > 0) out += ":" + std::to_string(line);
   if (!out.empty()) out += ": ";
-  out += field;
-  if (!value.empty()) out += " = " + value;
-  out += ": " + rule;
+  if (!field.empty()) {
+    out += field;
+    if (!value.empty()) out += " = " + value;
+    out += ": ";
+  }
+  out += rule;
   return out;
 }
 

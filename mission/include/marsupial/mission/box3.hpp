@@ -16,6 +16,7 @@ struct Box3 {
   }
   /// Throws InputError unless every coordinate is finite and min < max on each axis.
   void Validate() const;
+  bool operator==(const Box3&) const = default;
 };
 
 template <class V>

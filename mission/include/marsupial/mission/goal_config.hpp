@@ -12,6 +12,7 @@ struct GoalConfig {
 
   /// Throws InputError when a coordinate is not finite or the tolerance is not positive.
   void Validate() const;
+  bool operator==(const GoalConfig&) const = default;
 };
 
 template <class V>

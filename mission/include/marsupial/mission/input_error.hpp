@@ -6,7 +6,8 @@
 
 namespace marsupial {
 
-/// Bad input: `what()` reads `<source>[:<line>]: <field> = <value>: <rule>`.
+/// Bad input: `what()` reads `<source>[:<line>]: <field> = <value>: <rule>` (without
+/// `<field> = <value>: ` when the field is empty, e.g. for a file that cannot be parsed).
 class InputError : public std::runtime_error {
  public:
   /// `source` is a file path or a flag; `line` is 1-based, 0 when unknown.

@@ -41,6 +41,7 @@ struct MapConfig {
   }
   /// Throws InputError when "builtin:" has no name or a companion map is given without `path`.
   void Validate() const;
+  bool operator==(const MapConfig&) const = default;
 
   static constexpr std::string_view kBuiltinPrefix = "builtin:";
 };

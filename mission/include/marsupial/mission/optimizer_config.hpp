@@ -23,6 +23,7 @@ struct OptimizerWeights {
 
   /// Throws InputError naming the first weight that is negative or not finite.
   void Validate() const;
+  bool operator==(const OptimizerWeights&) const = default;
 };
 
 template <class V>
@@ -52,6 +53,7 @@ struct OptimizerConfig {
 
   /// Throws InputError naming the first field that breaks its rule.
   void Validate() const;
+  bool operator==(const OptimizerConfig&) const = default;
 };
 
 template <class V>

@@ -55,6 +55,7 @@ struct PlannerConfig {
 
   /// Throws InputError naming the first field that breaks its rule.
   void Validate() const;
+  bool operator==(const PlannerConfig&) const = default;
 };
 
 template <class V>

@@ -21,6 +21,7 @@ struct UgvConfig {
   double FootprintRadius() const { return 0.5 * body_size.head<2>().norm(); }
   /// Throws InputError naming the first field that breaks its rule.
   void Validate() const;
+  bool operator==(const UgvConfig&) const = default;
 };
 
 template <class V>
@@ -48,6 +49,7 @@ struct UavConfig {
 
   /// Throws InputError naming the first field that breaks its rule.
   void Validate() const;
+  bool operator==(const UavConfig&) const = default;
 };
 
 template <class V>
@@ -78,6 +80,7 @@ struct WinchConfig {
   double MaxPayoutRate() const { return drum_radius * max_rate; }
   /// Throws InputError naming the first field that breaks its rule.
   void Validate() const;
+  bool operator==(const WinchConfig&) const = default;
 };
 
 template <class V>
@@ -99,6 +102,7 @@ struct RobotConfig {
 
   /// Validates each part; errors name the part ("ugv.mass").
   void Validate() const;
+  bool operator==(const RobotConfig&) const = default;
 };
 
 template <class V>

@@ -31,6 +31,7 @@ struct Scenario {
   /// Validates every block (errors name it: "sim.step") and the rules that join blocks:
   /// tether.max_length and the initial tether fit on the drum.
   void Validate() const;
+  bool operator==(const Scenario&) const = default;
 };
 
 template <class V>

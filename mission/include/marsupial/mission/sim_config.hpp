@@ -47,6 +47,7 @@ struct UavControllerGains {
 
   /// Throws InputError naming the first gain that is not finite and positive.
   void Validate() const;
+  bool operator==(const UavControllerGains&) const = default;
 };
 
 template <class V>
@@ -65,6 +66,7 @@ struct UgvControllerGains {
 
   /// Throws InputError naming the first gain that is not finite and positive.
   void Validate() const;
+  bool operator==(const UgvControllerGains&) const = default;
 };
 
 template <class V>
@@ -79,6 +81,7 @@ struct WinchControllerGains {
 
   /// Throws InputError unless the gain is finite and positive.
   void Validate() const;
+  bool operator==(const WinchControllerGains&) const = default;
 };
 
 template <class V>
@@ -94,6 +97,7 @@ struct ControllerGains {
 
   /// Validates each block; errors name it ("uav.position").
   void Validate() const;
+  bool operator==(const ControllerGains&) const = default;
 };
 
 template <class V>
@@ -124,6 +128,7 @@ struct SimConfig {
 
   /// Throws InputError naming the first field that breaks its rule.
   void Validate() const;
+  bool operator==(const SimConfig&) const = default;
 };
 
 template <class V>

@@ -19,6 +19,7 @@ struct StartConfig {
 
   /// Throws InputError when a coordinate or the yaw is not finite.
   void Validate() const;
+  bool operator==(const StartConfig&) const = default;
 };
 
 template <class V>

@@ -31,6 +31,7 @@ struct TetherConfig {
   }
   /// Throws InputError naming the first field that breaks its rule.
   void Validate() const;
+  bool operator==(const TetherConfig&) const = default;
 };
 
 template <class V>
