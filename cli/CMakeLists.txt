@@ -5,8 +5,9 @@ find_package(fmt REQUIRED)
 # The subcommands as a library, so tests can call them in-process.
 marsupial_module(cli
   SOURCES
+    src/catenary_command.cpp
     src/command.cpp
-  PUBLIC_DEPS CLI11::CLI11 marsupial::mission
+  PUBLIC_DEPS CLI11::CLI11 marsupial::mission marsupial::catenary
   PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(marsupial src/main.cpp)

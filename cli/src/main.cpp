@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
 
   marsupial::cli::CommandStatus status;
+  marsupial::cli::AddCatenaryCommand(app, status);
 
   marsupial::cli::InstallStopHandlers();
   try {

@@ -7,5 +7,7 @@
 
 namespace marsupial::cli {
 
+/// `marsupial catenary`: the tether hanging between two points.
+void AddCatenaryCommand(CLI::App& app, CommandStatus& status);
 
 }  // namespace marsupial::cli

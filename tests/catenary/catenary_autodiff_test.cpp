@@ -1,0 +1,188 @@
+// Tests of the templated catenary formulas with double and with a forward-mode dual number.
+#include "marsupial/catenary/catenary_autodiff.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "marsupial/catenary/curve.hpp"
+#include "marsupial/catenary/solver.hpp"
+#include "reference.hpp"
+
+namespace dual {
+
+/// A forward-mode dual number v + d ε (ε² = 0), standing in for a Ceres Jet.
+struct Dual {
+  double v = 0.0;
+  double d = 0.0;
+  Dual() = default;
+  Dual(double value) : v(value) {}  // NOLINT(google-explicit-constructor): scalar promotion
+  Dual(double value, double derivative) : v(value), d(derivative) {}
+};
+
+inline Dual operator-(const Dual& x) { return {-x.v, -x.d}; }
+inline Dual operator+(const Dual& x, const Dual& y) { return {x.v + y.v, x.d + y.d}; }
+inline Dual operator-(const Dual& x, const Dual& y) { return {x.v - y.v, x.d - y.d}; }
+inline Dual operator*(const Dual& x, const Dual& y) { return {x.v * y.v, x.d * y.v + x.v * y.d}; }
+inline Dual operator/(const Dual& x, const Dual& y) {
+  return {x.v / y.v, (x.d * y.v - x.v * y.d) / (y.v * y.v)};
+}
+inline Dual operator+(double x, const Dual& y) { return Dual(x) + y; }
+inline Dual operator-(double x, const Dual& y) { return Dual(x) - y; }
+inline Dual operator*(double x, const Dual& y) { return Dual(x) * y; }
+inline Dual operator/(double x, const Dual& y) { return Dual(x) / y; }
+inline Dual operator+(const Dual& x, double y) { return x + Dual(y); }
+inline Dual operator-(const Dual& x, double y) { return x - Dual(y); }
+inline Dual operator*(const Dual& x, double y) { return x * Dual(y); }
+inline Dual operator/(const Dual& x, double y) { return x / Dual(y); }
+inline Dual& operator+=(Dual& x, const Dual& y) { return x = x + y; }
+inline Dual& operator-=(Dual& x, const Dual& y) { return x = x - y; }
+inline Dual& operator*=(Dual& x, const Dual& y) { return x = x * y; }
+inline Dual& operator/=(Dual& x, const Dual& y) { return x = x / y; }
+inline bool operator<(const Dual& x, const Dual& y) { return x.v < y.v; }
+inline bool operator>(const Dual& x, const Dual& y) { return x.v > y.v; }
+inline bool operator<=(const Dual& x, const Dual& y) { return x.v <= y.v; }
+inline bool operator>=(const Dual& x, const Dual& y) { return x.v >= y.v; }
+inline bool operator==(const Dual& x, const Dual& y) { return x.v == y.v; }
+inline bool operator!=(const Dual& x, const Dual& y) { return x.v != y.v; }
+inline Dual sqrt(const Dual& x) {
+  const double r = std::sqrt(x.v);
+  return {r, x.d / (2.0 * r)};
+}
+inline Dual log(const Dual& x) { return {std::log(x.v), x.d / x.v}; }
+inline Dual log1p(const Dual& x) { return {std::log1p(x.v), x.d / (1.0 + x.v)}; }
+inline Dual exp(const Dual& x) { return {std::exp(x.v), std::exp(x.v) * x.d}; }
+inline Dual expm1(const Dual& x) { return {std::expm1(x.v), std::exp(x.v) * x.d}; }
+inline Dual sinh(const Dual& x) { return {std::sinh(x.v), std::cosh(x.v) * x.d}; }
+inline Dual cosh(const Dual& x) { return {std::cosh(x.v), std::sinh(x.v) * x.d}; }
+
+}  // namespace dual
+
+namespace Eigen {
+template <>
+struct NumTraits<dual::Dual> : NumTraits<double> {
+  using Real = dual::Dual;
+  using NonInteger = dual::Dual;
+  using Nested = dual::Dual;
+  using Literal = dual::Dual;
+  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1 };
+};
+}  // namespace Eigen
+
+namespace marsupial::catenary {
+namespace {
+
+using dual::Dual;
+using testing::ProblemSweep;
+
+TEST(CatenaryAutodiff, DoubleFormulasMatchTheSolver) {
+  ProblemSweep sweep(61);
+  for (int i = 0; i < 20000; ++i) {
+    const CatenaryProblem problem = sweep.Next();
+    const Catenary c = SolveCatenary(problem);
+    const double L = problem.length;
+    if (c.status == CatenaryStatus::kSlack) {
+      ASSERT_NEAR(CatenaryParameter(c.span, c.rise, L), c.a, 1e-12 * c.a) << i;
+    }
+    for (const double fraction : {0.0, 0.25, 0.5, 0.9, 1.0}) {
+      const Eigen::Vector2d q = PlanarPointAtFraction(c.span, c.rise, L, fraction);
+      ASSERT_LT((q - PlanarPointAtArclength(c, fraction * L)).norm(), 1e-9 * L) << i;
+      const Eigen::Vector3d p = CatenaryPointAtFraction<double>(problem.p_WO, problem.p_WA, L, fraction);
+      ASSERT_LT((p - PointAtArclength(c, fraction * L)).norm(), 1e-9 * L) << i;
+    }
+  }
+}
+
+TEST(CatenaryAutodiff, FollowsTheTautAndVerticalForms) {
+  const Eigen::Vector3d O(1.0, 2.0, 0.0);
+  const Eigen::Vector3d A(4.0, 6.0, 0.0);
+  const Eigen::Vector3d taut = CatenaryPointAtFraction<double>(O, A, 4.0, 0.5);
+  EXPECT_LT((taut - 0.5 * (O + A)).norm(), 1e-15);
+  const Eigen::Vector3d top(1.0, 2.0, 3.0);
+  const Catenary vertical = SolveCatenary({.p_WO = O, .p_WA = top, .length = 5.0});
+  for (const double fraction : {0.1, 0.2, 0.7}) {
+    EXPECT_LT((CatenaryPointAtFraction<double>(O, top, 5.0, fraction) -
+               PointAtArclength(vertical, 5.0 * fraction))
+                  .norm(),
+              1e-15);
+  }
+}
+
+TEST(CatenaryAutodiff, SmallAndLargeSinhcRootsHaveFullPrecision) {
+  for (const double r_minus_1 : {1e-12, 1e-8, 1e-4, 0.01, 0.5, 3.0, 1e3, 1e9}) {
+    const double A = SolveSinhc(r_minus_1);
+    // sinh(A)/A - 1 by its series for small A, directly otherwise.
+    const double ratio_minus_1 =
+        A < 1e-2 ? A * A / 6.0 * (1.0 + A * A / 20.0 * (1.0 + A * A / 42.0))
+                 : std::sinh(A) / A - 1.0;
+    EXPECT_NEAR(ratio_minus_1, r_minus_1, 1e-14 * r_minus_1 + 1e-15 * (1.0 + r_minus_1))
+        << r_minus_1;
+  }
+}
+
+// Derivative by central differences of a double function.
+template <typename F>
+double CentralDifference(const F& f, double x, double step) {
+  return (f(x + step) - f(x - step)) / (2.0 * step);
+}
+
+TEST(CatenaryAutodiff, DualDerivativesMatchFiniteDifferences) {
+  ProblemSweep sweep(71);
+  int checked = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const CatenaryProblem problem = sweep.Next();
+    const double L = problem.length;
+    const double d = (problem.p_WA - problem.p_WO).norm();
+    if (L - d < 1e-3 * d) continue;  // finite differences need room below the taut limit
+    const double step = 1e-6 * (L - d);
+    ++checked;
+    for (int axis = 0; axis < 4; ++axis) {
+      // Seed the derivative along one coordinate of A (axis 0..2) or along the length (3).
+      const auto point = [&](double offset, double fraction) {
+        Eigen::Vector3d a = problem.p_WA;
+        double length = L;
+        if (axis < 3) {
+          a[axis] += offset;
+        } else {
+          length += offset;
+        }
+        return CatenaryPointAtFraction<double>(problem.p_WO, a, length, fraction);
+      };
+      Eigen::Matrix<Dual, 3, 1> O_dual;
+      Eigen::Matrix<Dual, 3, 1> A_dual;
+      for (int k = 0; k < 3; ++k) {
+        O_dual[k] = Dual(problem.p_WO[k]);
+        A_dual[k] = Dual(problem.p_WA[k], axis == k ? 1.0 : 0.0);
+      }
+      const Dual L_dual(L, axis == 3 ? 1.0 : 0.0);
+      for (const double fraction : {0.3, 0.75}) {
+        const Eigen::Matrix<Dual, 3, 1> p = CatenaryPointAtFraction(O_dual, A_dual, L_dual, fraction);
+        for (int k = 0; k < 3; ++k) {
+          const double numeric = CentralDifference(
+              [&](double offset) { return point(offset, fraction)[k]; }, 0.0, step);
+          const double scale = 1.0 + std::abs(numeric);
+          ASSERT_NEAR(p[k].d, numeric, 1e-5 * scale) << i << " axis " << axis << " k " << k;
+          ASSERT_NEAR(p[k].v, point(0.0, fraction)[k], 1e-12 * L) << i;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+TEST(CatenaryAutodiff, DualDerivativeOfTheParameterIsTheImplicitOneWhenNearlyTaut) {
+  // Level span: sinh(A)/A = L/h, so dA/dL = 1 / (L (coth A - 1/A)) and a = h / (2A).
+  const double h = 10.0;
+  for (const double excess : {1e-6, 1e-4, 1e-2, 1.0}) {
+    const double L = h * (1.0 + excess);
+    const Dual a = CatenaryParameter(Dual(h), Dual(0.0), Dual(L, 1.0));
+    const double A = h / (2.0 * a.v);
+    const double dA_dL = 1.0 / (L * (1.0 / std::tanh(A) - 1.0 / A));
+    const double expected = -h / (2.0 * A * A) * dA_dL;
+    EXPECT_NEAR(a.d, expected, 1e-7 * std::abs(expected)) << excess;
+  }
+}
+
+}  // namespace
+}  // namespace marsupial::catenary

@@ -1,0 +1,7 @@
+find_package(nlohmann_json REQUIRED)
+
+marsupial_test(cli_catenary_command_test
+  SOURCES catenary_command_test.cpp
+  DEPS marsupial::catenary nlohmann_json::nlohmann_json
+  LABEL unit)
+add_dependencies(cli_catenary_command_test marsupial)
