@@ -5,3 +5,5 @@ function(marsupial_example name)
   target_link_libraries(${name} PRIVATE ${arg_DEPS})
   marsupial_warnings(${name})
 endfunction()
+
+marsupial_example(01_hang_tether DEPS marsupial::catenary)
