@@ -205,10 +205,16 @@ void OccupancyMap::SetFree(const Eigen::Vector3d& p) {
 void OccupancyMap::Prune() { impl_->tree->prune(); }
 
 void OccupancyMap::Save(const std::filesystem::path& path) const {
+  // OctoMap's binary header, then its own encoder for the data.
+  const octomap::OcTree& tree = *impl_->tree;
   std::ostringstream out;
-  if (!impl_->tree->writeBinaryConst(out)) {
-    throw std::runtime_error(path.string() + ": the octree could not be encoded");
-  }
+  out << "# Octomap OcTree binary file\n"
+      << "id " << tree.getTreeType() << "\n"
+      << "size " << tree.size() << "\n";
+  out << "res " << tree.getResolution() << "\n"
+      << "data\n";
+  if (tree.size() > 0) tree.writeBinaryData(out);
+  if (!out) throw std::runtime_error(path.string() + ": the octree could not be encoded");
   WriteFileAtomically(path, out.str());
 }
 

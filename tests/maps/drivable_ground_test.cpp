@@ -1,0 +1,107 @@
+// Tests of Ground: derived and traversability surfaces, levels, sampling, and removing the ground.
+#include "marsupial/maps/drivable_ground.hpp"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "marsupial/mission/input_error.hpp"
+
+#include "test_maps.hpp"
+
+namespace marsupial::maps {
+namespace {
+
+// A 2 x 2 m floor (two voxels thick, top at z = 0), a 1 m pillar and a table 0.3 m high.
+OccupancyMap FloorWithPillarAndTable() {
+  std::vector<Eigen::Vector3d> occupied;
+  for (double x = -0.95; x < 1.0; x += 0.1) {
+    for (double y = -0.95; y < 1.0; y += 0.1) {
+      occupied.emplace_back(x, y, -0.05);
+      occupied.emplace_back(x, y, -0.15);
+    }
+  }
+  for (double z = 0.05; z < 1.0; z += 0.1) occupied.emplace_back(0.55, 0.55, z);  // pillar
+  occupied.emplace_back(-0.55, -0.55, 0.25);                                      // table top
+  return OccupancyMap::FromVoxels(0.1, occupied);
+}
+
+TEST(Ground, DerivedGroundIsTheFloorNotThePillarTop) {
+  const OccupancyMap map = FloorWithPillarAndTable();
+  const Ground ground = Ground::Derive(map, {.ugv_height = 0.4, .max_step = 0.1});
+  EXPECT_EQ(ground.source(), GroundSource::kDerived);
+  ASSERT_TRUE(ground.HeightAt(0.0, 0.0).has_value());
+  EXPECT_NEAR(*ground.HeightAt(0.0, 0.0), 0.0, 1e-6);
+  // The pillar's top has headroom but is not connected to the floor.
+  EXPECT_FALSE(ground.IsDrivable(0.55, 0.55));
+  // Under the table there is 0.2 m: not enough; the table top is an island.
+  EXPECT_FALSE(ground.IsDrivable(-0.55, -0.55));
+  EXPECT_FALSE(ground.IsDrivable(3.0, 0.0));
+  EXPECT_EQ(ground.cell_count(), 400u - 2u);
+}
+
+TEST(Ground, LowHeadroomAllowsUnderTheTable) {
+  const Ground ground = Ground::Derive(FloorWithPillarAndTable(), {.ugv_height = 0.15});
+  EXPECT_NEAR(*ground.HeightAt(-0.55, -0.55), 0.0, 1e-6);
+}
+
+TEST(Ground, TraversabilityMapKeepsEveryLevel) {
+  // A floor at z = 0 and a bridge deck at z = 2 over part of it.
+  std::vector<Eigen::Vector3d> occupied;
+  for (double x = -0.95; x < 1.0; x += 0.1) {
+    occupied.emplace_back(x, 0.05, -0.05);
+    if (x > 0.0) occupied.emplace_back(x, 0.05, 1.95);
+  }
+  const Ground ground = Ground::FromTraversabilityMap(OccupancyMap::FromVoxels(0.1, occupied));
+  EXPECT_EQ(ground.source(), GroundSource::kTraversabilityMap);
+  EXPECT_NEAR(*ground.HeightAt(0.55, 0.05), 2.0, 1e-6);
+  EXPECT_NEAR(*ground.HeightBelow(0.55, 0.05, 0.0), 0.0, 1e-6);
+  EXPECT_NEAR(*ground.HeightBelow(0.55, 0.05, 1.95), 2.0, 1e-6);
+  EXPECT_NEAR(*ground.HeightAt(-0.55, 0.05), 0.0, 1e-6);
+  EXPECT_FALSE(ground.HeightBelow(0.55, 0.05, -1.0).has_value());
+  EXPECT_EQ(ground.cell_count(), 30u);  // 20 floor cells, 10 deck cells
+}
+
+TEST(Ground, SamplesLieOnTheSurface) {
+  const Ground ground = Ground::Derive(FloorWithPillarAndTable(), {.ugv_height = 0.4});
+  std::mt19937_64 rng(42);
+  for (int i = 0; i < 1000; ++i) {
+    const Eigen::Vector3d p = ground.SampleDrivable(rng);
+    ASSERT_TRUE(ground.IsDrivable(p.x(), p.y())) << p.transpose();
+    EXPECT_NEAR(*ground.HeightAt(p.x(), p.y()), p.z(), 1e-9);
+  }
+}
+
+TEST(Ground, WithoutGroundRemovesTheFloorAndKeepsThePillar) {
+  const OccupancyMap map = FloorWithPillarAndTable();
+  const Ground ground = Ground::Derive(map, {.ugv_height = 0.4});
+  const OccupancyMap obstacles = WithoutGround(map, ground);
+  EXPECT_FALSE(obstacles.IsOccupied({0.05, 0.05, -0.05}));
+  EXPECT_FALSE(obstacles.IsOccupied({0.05, 0.05, -0.15}));
+  EXPECT_TRUE(obstacles.IsOccupied({0.55, 0.55, 0.55}));
+  EXPECT_TRUE(obstacles.IsOccupied({-0.55, -0.55, 0.25}));
+}
+
+TEST(Ground, OptionsValidate) {
+  EXPECT_NO_THROW(GroundOptions{}.Validate());
+  EXPECT_THROW((GroundOptions{.ugv_height = 0}.Validate()), InputError);
+  EXPECT_THROW((GroundOptions{.max_step = -1}.Validate()), InputError);
+}
+
+TEST(Ground, RealMapsHaveGroundUnderTheirStarts) {
+  if (!std::filesystem::exists(test::SharedMap("teatro.bt"))) {
+    GTEST_SKIP() << "shared maps absent at " << test::SharedMap("");
+  }
+  // teatro has no traversability companion: derived. teatro_wall test_1 starts at (-2.2, -7).
+  const Ground teatro = Ground::Derive(OccupancyMap::Load(test::SharedMap("teatro.bt")));
+  ASSERT_TRUE(teatro.HeightAt(-2.2, -7.0).has_value());
+  EXPECT_NEAR(*teatro.HeightAt(-2.2, -7.0), -0.22, 0.2);
+  // stage_1 test_1 starts at the origin, on the ground at z = 0.
+  const Ground stage1 = Ground::FromTraversabilityMap(
+      OccupancyMap::Load(test::SharedMap("stage_1_traversability.bt")));
+  ASSERT_TRUE(stage1.HeightAt(0.0, 0.0).has_value());
+  EXPECT_NEAR(*stage1.HeightAt(0.0, 0.0), 0.0, 0.11);
+}
+
+}  // namespace
+}  // namespace marsupial::maps
