@@ -1,0 +1,16 @@
+// The choice of tether backend.
+#include "tether_physics.hpp"
+
+namespace marsupial::sim {
+
+std::unique_ptr<TetherPhysics> MakeTetherPhysics(TetherBackend kind, const TetherInit& init) {
+  switch (kind) {
+    case TetherBackend::kOde:
+      return MakeOdeTether(init);
+    case TetherBackend::kExact:
+      return nullptr;
+  }
+  return nullptr;
+}
+
+}  // namespace marsupial::sim
