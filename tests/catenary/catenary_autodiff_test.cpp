@@ -1,13 +1,14 @@
 // Tests of the templated catenary formulas with double and with a forward-mode dual number.
 #include "marsupial/catenary/catenary_autodiff.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
 
+#include <gtest/gtest.h>
+
 #include "marsupial/catenary/curve.hpp"
 #include "marsupial/catenary/solver.hpp"
+
 #include "reference.hpp"
 
 namespace dual {
@@ -88,7 +89,8 @@ TEST(CatenaryAutodiff, DoubleFormulasMatchTheSolver) {
     for (const double fraction : {0.0, 0.25, 0.5, 0.9, 1.0}) {
       const Eigen::Vector2d q = PlanarPointAtFraction(c.span, c.rise, L, fraction);
       ASSERT_LT((q - PlanarPointAtArclength(c, fraction * L)).norm(), 1e-9 * L) << i;
-      const Eigen::Vector3d p = CatenaryPointAtFraction<double>(problem.p_WO, problem.p_WA, L, fraction);
+      const Eigen::Vector3d p =
+          CatenaryPointAtFraction<double>(problem.p_WO, problem.p_WA, L, fraction);
       ASSERT_LT((p - PointAtArclength(c, fraction * L)).norm(), 1e-9 * L) << i;
     }
   }
@@ -113,9 +115,9 @@ TEST(CatenaryAutodiff, SmallAndLargeSinhcRootsHaveFullPrecision) {
   for (const double r_minus_1 : {1e-12, 1e-8, 1e-4, 0.01, 0.5, 3.0, 1e3, 1e9}) {
     const double A = SolveSinhc(r_minus_1);
     // sinh(A)/A - 1 by its series for small A, directly otherwise.
-    const double ratio_minus_1 =
-        A < 1e-2 ? A * A / 6.0 * (1.0 + A * A / 20.0 * (1.0 + A * A / 42.0))
-                 : std::sinh(A) / A - 1.0;
+    const double ratio_minus_1 = A < 1e-2
+                                     ? A * A / 6.0 * (1.0 + A * A / 20.0 * (1.0 + A * A / 42.0))
+                                     : std::sinh(A) / A - 1.0;
     EXPECT_NEAR(ratio_minus_1, r_minus_1, 1e-14 * r_minus_1 + 1e-15 * (1.0 + r_minus_1))
         << r_minus_1;
   }
@@ -157,7 +159,8 @@ TEST(CatenaryAutodiff, DualDerivativesMatchFiniteDifferences) {
       }
       const Dual L_dual(L, axis == 3 ? 1.0 : 0.0);
       for (const double fraction : {0.3, 0.75}) {
-        const Eigen::Matrix<Dual, 3, 1> p = CatenaryPointAtFraction(O_dual, A_dual, L_dual, fraction);
+        const Eigen::Matrix<Dual, 3, 1> p =
+            CatenaryPointAtFraction(O_dual, A_dual, L_dual, fraction);
         for (int k = 0; k < 3; ++k) {
           const double numeric = CentralDifference(
               [&](double offset) { return point(offset, fraction)[k]; }, 0.0, step);

@@ -1,12 +1,13 @@
 // Tests of points, samples and tensions along a solved tether.
 #include "marsupial/catenary/curve.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
 
+#include <gtest/gtest.h>
+
 #include "marsupial/catenary/solver.hpp"
+
 #include "reference.hpp"
 
 namespace marsupial::catenary {
@@ -73,8 +74,9 @@ TEST(SamplePoints, FollowTheVerticalStrands) {
   const std::vector<Eigen::Vector3d> points = SamplePoints(c, 5);
   const double expected_z[] = {4.0, 3.0, 2.0, 1.0, 2.0};  // bottom at (4 + 2 - 4) / 2 = 1
   for (int i = 0; i < 5; ++i) {
-    EXPECT_LT((points[static_cast<std::size_t>(i)] - Eigen::Vector3d(0.0, 0.0, expected_z[i])).norm(),
-              1e-15)
+    EXPECT_LT(
+        (points[static_cast<std::size_t>(i)] - Eigen::Vector3d(0.0, 0.0, expected_z[i])).norm(),
+        1e-15)
         << i;
   }
 }
@@ -114,9 +116,8 @@ TEST(TensionAtArclength, IsTheHorizontalTensionAtTheVertex) {
                                     .weight_per_length = w});
   EXPECT_NEAR(TensionAtArclength(c, 6.0), w * c.a, 1e-12);
   EXPECT_NEAR(TensionAtArclength(c, 0.0), TensionAtArclength(c, 12.0), 1e-12);
-  const Catenary taut = SolveCatenary({.p_WO = Eigen::Vector3d::Zero(),
-                                       .p_WA = Eigen::Vector3d(10.0, 0.0, 0.0),
-                                       .length = 10.0});
+  const Catenary taut = SolveCatenary(
+      {.p_WO = Eigen::Vector3d::Zero(), .p_WA = Eigen::Vector3d(10.0, 0.0, 0.0), .length = 10.0});
   EXPECT_EQ(TensionAtArclength(taut, 3.0), std::numeric_limits<double>::infinity());
 }
 

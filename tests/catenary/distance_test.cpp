@@ -1,15 +1,16 @@
 // Tests of the exact point-to-tether distance and the shape error metrics.
 #include "marsupial/catenary/distance.hpp"
 
-#include <Eigen/Geometry>
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <random>
 #include <vector>
 
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
 #include "marsupial/catenary/curve.hpp"
 #include "marsupial/catenary/solver.hpp"
+
 #include "reference.hpp"
 
 namespace marsupial::catenary {
@@ -59,13 +60,32 @@ TEST(ClosestPoint, AgreesWithBruteForceDenseSampling) {
     const double L = problem.length;
     const Eigen::Vector3d centre = 0.5 * (c.p_WO + c.p_WA);
     for (int k = 0; k < 4; ++k) {
-      const Eigen::Vector3d p = centre + 0.6 * L * Eigen::Vector3d(unit(random), unit(random), unit(random));
+      const Eigen::Vector3d p =
+          centre + 0.6 * L * Eigen::Vector3d(unit(random), unit(random), unit(random));
       const CurvePoint hit = ClosestPoint(c, p);
       const double brute = BruteForceDistance(c, p);
       ASSERT_LE(hit.distance, brute + 1e-12 * L) << i;
       ASSERT_NEAR(hit.distance, brute, 1e-9 * L) << i;
       ASSERT_NEAR((hit.point - p).norm(), hit.distance, 1e-12 * L) << i;
       ASSERT_LT((PointAtArclength(c, hit.arclength) - hit.point).norm(), 1e-9 * L) << i;
+    }
+  }
+}
+
+TEST(ClosestPoint, IsExactOnNearlyVerticalTethers) {
+  std::mt19937_64 random(4);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (const double h : {1e-3, 1e-5, 1e-7, 1e-8, 1e-9}) {
+    const Catenary c = SolveCatenary({.p_WO = Eigen::Vector3d(0.0, 0.0, 0.0),
+                                      .p_WA = Eigen::Vector3d(h, 0.0, 1.5),
+                                      .length = 4.0});
+    for (int k = 0; k <= 40; ++k) {
+      const double s = 4.0 * k / 40.0;
+      const Eigen::Vector3d p = PointAtArclength(c, s);
+      ASSERT_LT(ClosestPoint(c, p).distance, 1e-12) << h << " " << k;
+      ASSERT_NEAR(ClosestPoint(c, p + Eigen::Vector3d(0.0, 0.3, 0.0)).distance, 0.3, 1e-12) << h;
+      const Eigen::Vector3d q = p + Eigen::Vector3d(unit(random), unit(random), unit(random));
+      ASSERT_NEAR(ClosestPoint(c, q).distance, BruteForceDistance(c, q), 1e-9) << h << " " << k;
     }
   }
 }
@@ -83,15 +103,14 @@ TEST(ClosestPoint, FindsTheNearerOfTwoFootPointsAboveADeepSag) {
 }
 
 TEST(ClosestPoint, IsExactOnSegmentsOfTautAndVerticalTethers) {
-  const Catenary taut = SolveCatenary({.p_WO = Eigen::Vector3d::Zero(),
-                                       .p_WA = Eigen::Vector3d(4.0, 0.0, 3.0),
-                                       .length = 5.0});
-  const CurvePoint hit = ClosestPoint(taut, Eigen::Vector3d(4.0, 2.0, 3.0) * 0.5 + Eigen::Vector3d(-0.6, 0.0, 0.8));
+  const Catenary taut = SolveCatenary(
+      {.p_WO = Eigen::Vector3d::Zero(), .p_WA = Eigen::Vector3d(4.0, 0.0, 3.0), .length = 5.0});
+  const CurvePoint hit =
+      ClosestPoint(taut, Eigen::Vector3d(4.0, 2.0, 3.0) * 0.5 + Eigen::Vector3d(-0.6, 0.0, 0.8));
   EXPECT_NEAR(hit.distance, std::sqrt(1.0 + 1.0), 1e-14);
   EXPECT_NEAR(hit.arclength, 2.5, 1e-14);
-  const Catenary vertical = SolveCatenary({.p_WO = Eigen::Vector3d::Zero(),
-                                           .p_WA = Eigen::Vector3d(0.0, 0.0, 2.0),
-                                           .length = 4.0});
+  const Catenary vertical = SolveCatenary(
+      {.p_WO = Eigen::Vector3d::Zero(), .p_WA = Eigen::Vector3d(0.0, 0.0, 2.0), .length = 4.0});
   const CurvePoint below = ClosestPoint(vertical, Eigen::Vector3d(0.3, 0.4, -5.0));
   EXPECT_NEAR(below.distance, std::sqrt(0.25 + 16.0), 1e-14);
   EXPECT_NEAR(below.arclength, 1.0, 1e-14);
@@ -124,9 +143,8 @@ TEST(MeanPerpendicularError, IsZeroOnTheCurveAndTheOffsetAlongTheNormal) {
     ASSERT_NEAR(MeanPerpendicularError(c, below), offset, 1e-7 * L) << i;
     ASSERT_NEAR(MeanPerpendicularError(c, beside), offset, 1e-9 * L) << i;
   }
-  const Catenary c = SolveCatenary({.p_WO = Eigen::Vector3d::Zero(),
-                                    .p_WA = Eigen::Vector3d(1.0, 0.0, 0.0),
-                                    .length = 2.0});
+  const Catenary c = SolveCatenary(
+      {.p_WO = Eigen::Vector3d::Zero(), .p_WA = Eigen::Vector3d(1.0, 0.0, 0.0), .length = 2.0});
   EXPECT_EQ(MeanPerpendicularError(c, {}), 0.0);
 }
 
@@ -137,7 +155,8 @@ TEST(NearestSampleError, HasTheFloorOfTheReferenceMetricOnAPerfectTether) {
                                     .p_WA = Eigen::Vector3d(30.0, 0.0, 10.0),
                                     .length = 33.0});
   std::vector<Eigen::Vector3d> points;
-  for (int k = 0; k < 99000; ++k) points.push_back(PointAtArclength(c, c.length * (k + 0.5) / 99000));
+  for (int k = 0; k < 99000; ++k)
+    points.push_back(PointAtArclength(c, c.length * (k + 0.5) / 99000));
   EXPECT_NEAR(NearestSampleError(c, points), c.length / 396.0, 0.005 * c.length / 396.0);
   EXPECT_LT(MeanPerpendicularError(c, points), 1e-9 * c.length);
   // At the samples themselves the metric vanishes.

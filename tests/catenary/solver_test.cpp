@@ -151,6 +151,30 @@ TEST(SolveCatenary, RandomSweepHitsBothEndsWithTheRightLength) {
   ::testing::Test::RecordProperty("worst_length_error_over_L", std::to_string(worst_length_error));
 }
 
+TEST(SolveCatenary, NearlyVerticalSweepHitsBothEndsWithTheRightLength) {
+  // Spans from 1e-10 L to 1e-3 L, across the switch to the vertical form at 1e-9 L.
+  std::mt19937_64 random(314);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int vertical = 0;
+  for (int i = 0; i < 10000; ++i) {
+    const double L = 0.1 * std::pow(500.0, unit(random));
+    const double v = (2.0 * unit(random) - 1.0) * L * (1.0 - std::pow(10.0, -6.0 * unit(random)));
+    const double h = L * std::pow(10.0, -10.0 + 7.0 * unit(random));
+    const double angle = 6.283185307179586 * unit(random);
+    const Eigen::Vector3d O(unit(random), unit(random), unit(random));
+    const Eigen::Vector3d A = O + Eigen::Vector3d(h * std::cos(angle), h * std::sin(angle), v);
+    const Catenary c = SolveCatenary({.p_WO = O, .p_WA = A, .length = L});
+    ASSERT_TRUE(c.status == CatenaryStatus::kSlack || c.status == CatenaryStatus::kVertical) << i;
+    vertical += c.status == CatenaryStatus::kVertical ? 1 : 0;
+    ASSERT_LE(EndpointResidual(c), 1e-9 * L) << i;
+    ASSERT_LE(PieceGap(c), 1e-9 * L) << i;
+    ASSERT_NEAR(MeasuredLength(c, 1e-13 * L), L, 1e-9 * L) << i;
+    ASSERT_NEAR(c.lowest_point.z(), 0.5 * (O.z() + A.z() - L), 1e-6 * L + 2.0 * h) << i;
+    ASSERT_NEAR(c.tension_O + c.tension_A, c.weight_per_length * L, 1e-6 * L + 10.0 * h) << i;
+  }
+  EXPECT_GT(vertical, 1000);
+}
+
 TEST(SolveCatenary, TensionsMatchTheAnalyticValues) {
   // H = w a and T = sqrt(H^2 + V^2) at each end, V = w times the arc from the vertex, measured
   // by quadrature of the x form.
