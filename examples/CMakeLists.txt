@@ -7,3 +7,5 @@ function(marsupial_example name)
 endfunction()
 
 marsupial_example(01_hang_tether DEPS marsupial::catenary)
+marsupial_example(03_read_mission DEPS marsupial::mission)
+target_compile_definitions(03_read_mission PRIVATE MARSUPIAL_SHARED_DATA_DIR="${MARSUPIAL_SHARED_DATA_DIR}")

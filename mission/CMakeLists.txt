@@ -8,6 +8,8 @@ marsupial_module(mission
     src/goal_config.cpp
     src/input_error.cpp
     src/map_config.cpp
+    src/mission.cpp
+    src/mission_io.cpp
     src/optimizer_config.cpp
     src/planner_config.cpp
     src/reference_queries.cpp
