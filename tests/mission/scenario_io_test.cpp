@@ -240,6 +240,40 @@ TEST(ParseScenario, SharedDataQueriesAreUsableAsTheyAre) {
   EXPECT_EQ(scenario.workspace.max, Eigen::Vector3d(5, 5, 10));
 }
 
+TEST(ParseScenario, TheDocumentedExampleReads) {
+  const fs::path scenarios = fs::path(MARSUPIAL_SHARED_DATA_DIR) / "scenarios";
+  if (!fs::exists(scenarios / "teatro_wall_starts.yaml")) {
+    GTEST_SKIP() << "shared data absent: " << scenarios;
+  }
+  std::ifstream doc(fs::path(MARSUPIAL_SOURCE_DIR) / "docs/scenario.md");
+  ASSERT_TRUE(doc) << "docs/scenario.md not found";
+  std::string line;
+  std::string example;
+  bool inside = false;
+  while (std::getline(doc, line)) {
+    if (!inside && line == "```yaml") {
+      inside = true;
+    } else if (inside && line == "```") {
+      break;
+    } else if (inside) {
+      example += line + "\n";
+    }
+  }
+  ASSERT_FALSE(example.empty());
+  const Scenario scenario = ParseScenario(example, scenarios / "example.yaml");
+  EXPECT_EQ(scenario.map.path, (scenarios.parent_path() / "maps/teatro.bt").lexically_normal());
+  EXPECT_EQ(scenario.start.p_WG_xy, Eigen::Vector2d(-2.2, -7.0));
+  EXPECT_EQ(scenario.start.p_WA, Eigen::Vector3d(-2.2, -7.0, 2.8));
+  EXPECT_EQ(scenario.goal.p_WA, Eigen::Vector3d(-6.5, 5.1, 3.4));
+  EXPECT_EQ(scenario.goal.tolerance, 0.2);
+  EXPECT_EQ(scenario.workspace.min, Eigen::Vector3d(-9.0, -10.0, -0.5));
+  EXPECT_EQ(scenario.workspace.max, Eigen::Vector3d(4.7, 10.0, 6.2));
+  EXPECT_EQ(scenario.tether.max_length, 15.0);
+  EXPECT_EQ(scenario.planner.stop_rule, StopRule::kIterations);
+  EXPECT_EQ(scenario.sim.winch_mode, WinchMode::kPtr);
+  EXPECT_EQ(scenario.seed, 7u);
+}
+
 TEST(SaveScenario, WritesAFileThatLoadsBack) {
   const fs::path dir = TempDir("save");
   const Scenario scenario = EveryFieldChanged();
