@@ -19,9 +19,13 @@ add_custom_command(
 
 marsupial_module(eval
   SOURCES
+    src/csv_table.cpp
+    src/metrics.cpp
+    src/metrics_json.cpp
     src/report.cpp
     src/statistics.cpp
+    src/tether_shape.cpp
     ${report_assets}
-  PUBLIC_DEPS marsupial::mission Eigen3::Eigen
+  PUBLIC_DEPS marsupial::mission marsupial::catenary marsupial::maps Eigen3::Eigen
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 target_include_directories(marsupial_eval PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
