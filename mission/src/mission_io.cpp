@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "marsupial/mission/atomic_file.hpp"
 #include "marsupial/mission/input_error.hpp"
@@ -109,8 +110,16 @@ class BlockReader {
                            const std::vector<std::string>& allowed,
                            bool metadata) const {
     if (!node.IsMap()) reader_.Fail(node, name, "must be a map");
+    std::set<std::string> seen;
     for (const auto& item : node) {
       const std::string child = item.first.Scalar();
+      if (!seen.insert(child).second) {
+        throw InputError(reader_.source(),
+                         LineOf(item.first),
+                         detail::YamlReader::Join(name, child),
+                         "",
+                         "is given twice");
+      }
       const bool known = (metadata && IsMetadataKey(child)) ||
                          std::find(allowed.begin(), allowed.end(), child) != allowed.end();
       if (!known) {
@@ -119,7 +128,7 @@ class BlockReader {
         if (metadata) list += ", header, seq, frame_id, stamp";
         throw InputError(reader_.source(),
                          LineOf(item.first),
-                         name + "." + child,
+                         detail::YamlReader::Join(name, child),
                          "",
                          "unknown key (expected " + list + ")");
       }
@@ -143,7 +152,7 @@ class BlockReader {
     const std::string pose_name = EntryName(k) + ".pose";
     const YAML::Node position =
         RequiredChild(pose, pose_name, "position", {"position", "orientation"}, false);
-    Eigen::Vector3d p;
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
     static constexpr const char* kAxes[] = {"x", "y", "z"};
     for (int axis = 0; axis < 3; ++axis) {
       const YAML::Node value =

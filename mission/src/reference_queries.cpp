@@ -63,7 +63,7 @@ StartConfig LoadReferenceStart(const std::filesystem::path& path, const std::str
   std::array<std::array<std::optional<double>, 6>, 2> values{};
   for (const auto& item : entry) {
     const std::string name = item.first.Scalar();
-    const std::string field = key + "." + name;
+    const std::string field = detail::YamlReader::Join(key, name);
     bool known = false;
     for (int robot = 0; robot < 2 && !known; ++robot) {
       for (int axis = 0; axis < 6 && !known; ++axis) {
@@ -98,7 +98,7 @@ StartConfig LoadReferenceStart(const std::filesystem::path& path, const std::str
   start.yaw_WG = values[0][3].value_or(0.0);
   const bool any_uav = values[1][0] || values[1][1] || values[1][2];
   if (any_uav) {
-    Eigen::Vector3d p_WA;
+    Eigen::Vector3d uav_position = Eigen::Vector3d::Zero();
     for (int axis = 0; axis < 3; ++axis) {
       if (!values[1][axis]) {
         throw InputError(path.string(),
@@ -107,9 +107,9 @@ StartConfig LoadReferenceStart(const std::filesystem::path& path, const std::str
                          "",
                          "is required when the UAV's position is given");
       }
-      p_WA[axis] = *values[1][axis];
+      uav_position[axis] = *values[1][axis];
     }
-    start.p_WA = p_WA;
+    start.p_WA = uav_position;
   }
   return start;
 }
@@ -123,7 +123,7 @@ GoalConfig LoadReferenceGoal(const std::filesystem::path& path, const std::strin
     if (name != "pose" && name != "orientation") {
       throw InputError(path.string(),
                        detail::LineOf(item.first),
-                       key + "." + name,
+                       detail::YamlReader::Join(key, name),
                        "",
                        "unknown key (expected pose, orientation)");
     }

@@ -81,8 +81,12 @@ class YamlReader {
       lines_[path] = LineOf(child);
       ReadValue(child, path, field);
     });
+    std::set<std::string> seen;
     for (const auto& entry : node) {
       const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : TextOf(entry.first);
+      if (!seen.insert(key).second) {
+        throw InputError(source_, LineOf(entry.first), Join(prefix, key), "", "is given twice");
+      }
       if (!known.contains(key)) {
         throw InputError(source_, LineOf(entry.first), Join(prefix, key), "", UnknownRule(known));
       }

@@ -210,7 +210,9 @@ TEST(ParseMission, CountsMustAgree) {
 }
 
 TEST(ParseMission, StructureErrors) {
-  std::string text = OneWaypoint();
+  std::string text = OneWaypoint("6.0\n    length: 7.0");
+  EXPECT_EQ(ErrorOf(text), "m.yaml:21: tether.length0.length: is given twice");
+  text = OneWaypoint();
   text.replace(text.find("{x: 1.0, y: 0.0, z: 0.0}"), 24, "{x: 1.0, y: 0.0}");
   EXPECT_EQ(ErrorOf(text), "m.yaml:8: marsupial_ugv.poses0.pose.position.z: is required");
   text = OneWaypoint();

@@ -133,6 +133,11 @@ TEST(ParseScenario, UnknownKeysAreRejectedByName) {
             0u);
 }
 
+TEST(ParseScenario, RepeatedKeysAreRejected) {
+  EXPECT_EQ(ErrorOf("sim:\n  step: 0.001\n  step: 0.002\n"),
+            "scenario.yaml:3: sim.step: is given twice");
+}
+
 TEST(ParseScenario, WrongTypesAreRejected) {
   EXPECT_EQ(ErrorOf("sim:\n  ode_iterations: 1.5\n"),
             "scenario.yaml:2: sim.ode_iterations = 1.5: must be an integer");
