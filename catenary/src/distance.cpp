@@ -77,9 +77,9 @@ PieceHit ClosestOnArc(const CurvePiece& arc, const Eigen::Vector2d& q_W) {
   };
   consider(0.0);
   consider(arc.delta_u);
-  for (int k = 0; k + 1 < knot_count; ++k) {
-    double lo = knots[static_cast<std::size_t>(k)];
-    double hi = knots[static_cast<std::size_t>(k + 1)];
+  for (std::size_t k = 0; k + 1 < static_cast<std::size_t>(knot_count); ++k) {
+    double lo = knots[k];
+    double hi = knots[k + 1];
     const double f_lo = f(lo, nullptr);
     const double f_hi = f(hi, nullptr);
     if (f_lo == 0.0) consider(lo);

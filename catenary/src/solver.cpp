@@ -15,17 +15,18 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The root A of sinh(A)/A = 1 + r_minus_1: Newton on the convex ln(sinh A / A) - ln r, which
-// converges monotonically after the first step; a step below 1e-8 A leaves an error ~1e-16 A.
+// The root alpha of sinh(alpha)/alpha = 1 + r_minus_1: Newton on the convex ln(sinh alpha / alpha)
+// - ln r, which converges monotonically after the first step; a step below 1e-8 alpha leaves an
+// error ~1e-16 alpha.
 double SolveSinhcConverged(double r_minus_1) {
   const double log_r = std::log1p(r_minus_1);
-  double A = SinhcStart(r_minus_1);
+  double alpha = SinhcStart(r_minus_1);
   for (int i = 0; i < 40; ++i) {
-    const double step = (LogSinhcOf(A) - log_r) / LogSinhcSlope(A);
-    A -= step;
-    if (std::abs(step) <= 1e-8 * A) break;
+    const double step = (LogSinhcOf(alpha) - log_r) / LogSinhcSlope(alpha);
+    alpha -= step;
+    if (std::abs(step) <= 1e-8 * alpha) break;
   }
-  return A;
+  return alpha;
 }
 
 // sinh(x) - x for 0 <= x < 1 by its Taylor series.
@@ -102,10 +103,10 @@ Eigen::Vector2d SolveTaut(const Geometry& g, Catenary& c) {
   if (g.h <= kVerticalSpanRatio * g.d) {
     c.a = 0.0;
     c.horizontal_tension = 0.0;
-    const double sigma_O = g.v > 0.0 ? 0.0 : -g.d;
-    AddPiece(c, Segment(Eigen::Vector2d::Zero(), end, g.d, 0.0, sigma_O, 1.0));
-    c.tension_O = g.w * std::abs(sigma_O);
-    c.tension_A = g.w * std::abs(sigma_O + g.d);
+    const double sigma_outlet = g.v > 0.0 ? 0.0 : -g.d;
+    AddPiece(c, Segment(Eigen::Vector2d::Zero(), end, g.d, 0.0, sigma_outlet, 1.0));
+    c.tension_O = g.w * std::abs(sigma_outlet);
+    c.tension_A = g.w * std::abs(sigma_outlet + g.d);
   } else {
     c.a = kInf;
     c.horizontal_tension = kInf;
@@ -117,20 +118,20 @@ Eigen::Vector2d SolveTaut(const Geometry& g, Catenary& c) {
   return g.v < 0.0 ? end : Eigen::Vector2d::Zero();
 }
 
-// The largest drop below the chord of one arc from O (angle u_O) to A (u_O + 2A), found where
-// the slopes agree, sinh(u*) = v/h, at angle delta = u* - u_O from O.
-double ArcSag(const Geometry& g, double A, double a, double u_O) {
+// The largest drop below the chord of one arc from O (angle u_outlet) to A (u_outlet + 2 alpha),
+// found where the slopes agree, sinh(u*) = v/h, at angle delta = u* - u_outlet from O.
+double ArcSag(const Geometry& g, double alpha, double a, double u_outlet) {
   // u* - m = atanh(v/d) - atanh(v/L) = atanh(v (L - d) / (L d - v^2)) keeps its precision when
   // nearly taut; far from taut the plain difference is well conditioned.
-  const double L_minus_d = g.L - g.d;
-  const double x = g.v * L_minus_d / (g.d * L_minus_d + g.h * g.h);
+  const double excess = g.L - g.d;
+  const double x = g.v * excess / (g.d * excess + g.h * g.h);
   const double delta =
-      A + (std::abs(x) < 0.5 ? std::atanh(x) : std::asinh(g.v / g.h) - AtanhRatio(g.v, g.L));
+      alpha + (std::abs(x) < 0.5 ? std::atanh(x) : std::asinh(g.v / g.h) - AtanhRatio(g.v, g.L));
   if (delta < 1.0) {
     const double sinh_half = std::sinh(0.5 * delta);
     return a * (g.d / g.h * 2.0 * sinh_half * sinh_half - g.v / g.h * SinhMinusX(delta));
   }
-  return a * (g.v / g.h * delta - 2.0 * std::sinh(u_O + 0.5 * delta) * std::sinh(0.5 * delta));
+  return a * (g.v / g.h * delta - 2.0 * std::sinh(u_outlet + 0.5 * delta) * std::sinh(0.5 * delta));
 }
 
 // h <= 1e-9 L: two straight strands meeting at the bottom z = (z_O + z_A - L) / 2, placed
@@ -145,13 +146,13 @@ Eigen::Vector2d SolveVertical(const Geometry& g, Catenary& c) {
   c.sag = std::max(down, up);
   const double r_minus_1 = g.h > 0.0 ? SinhcRatioMinusOne(g.h, g.v, g.d, g.L) : 0.0;
   if (g.h > 0.0 && std::isfinite(r_minus_1)) {
-    const double A = SolveSinhcConverged(r_minus_1);
-    const double a = g.h / (2.0 * A);
+    const double alpha = SolveSinhcConverged(r_minus_1);
+    const double a = g.h / (2.0 * alpha);
     const double m = AtanhRatio(g.v, g.L);
-    x_bottom = std::clamp(a * (A - m), 0.0, g.h);
-    c.sag = ArcSag(g, A, a, m - A);
+    x_bottom = std::clamp(a * (alpha - m), 0.0, g.h);
+    c.sag = ArcSag(g, alpha, a, m - alpha);
   }
-  const Eigen::Vector2d bottom(x_bottom, -down);
+  Eigen::Vector2d bottom(x_bottom, -down);
   AddPiece(c, Segment(Eigen::Vector2d::Zero(), bottom, down, 0.0, -down, 1.0));
   AddPiece(c, Segment(bottom, Eigen::Vector2d(g.h, g.v), up, 0.0, 0.0, 1.0));
   c.a = 0.0;
@@ -161,28 +162,35 @@ Eigen::Vector2d SolveVertical(const Geometry& g, Catenary& c) {
   return bottom;
 }
 
-// One catenary arc: sinh(A)/A = r with A = h / (2a); the ends sit at slope parameters
-// u = atanh(v/L) -+ A.
+// One catenary arc: sinh(alpha)/alpha = r with alpha = h / (2a); the ends sit at slope parameters
+// u = atanh(v/L) -+ alpha.
 Eigen::Vector2d SolveSlack(const Geometry& g, Catenary& c) {
   c.status = CatenaryStatus::kSlack;
   c.length = g.L;
-  const double A = SolveSinhcConverged(SinhcRatioMinusOne(g.h, g.v, g.d, g.L));
-  const double a = g.h / (2.0 * A);
+  const double alpha = SolveSinhcConverged(SinhcRatioMinusOne(g.h, g.v, g.d, g.L));
+  const double a = g.h / (2.0 * alpha);
   const double m = AtanhRatio(g.v, g.L);
-  const double u_O = m - A;
-  const double u_A = m + A;
-  const double sigma_O = a * std::sinh(u_O);
-  AddPiece(c, Arc(Eigen::Vector2d::Zero(), Eigen::Vector2d(g.h, g.v), g.L, a, sigma_O, u_O, 2 * A));
+  const double u_outlet = m - alpha;
+  const double u_attachment = m + alpha;
+  const double sigma_outlet = a * std::sinh(u_outlet);
+  AddPiece(c,
+           Arc(Eigen::Vector2d::Zero(),
+               Eigen::Vector2d(g.h, g.v),
+               g.L,
+               a,
+               sigma_outlet,
+               u_outlet,
+               2 * alpha));
   c.a = a;
   c.horizontal_tension = g.w * a;
-  c.tension_O = g.w * a * std::cosh(u_O);
-  c.tension_A = g.w * a * std::cosh(u_A);
-  c.sag = ArcSag(g, A, a, u_O);
-  if (u_O < 0.0 && u_A > 0.0) {
-    const double sinh_half = std::sinh(0.5 * u_O);
-    return {-a * u_O, -2.0 * a * sinh_half * sinh_half};
+  c.tension_O = g.w * a * std::cosh(u_outlet);
+  c.tension_A = g.w * a * std::cosh(u_attachment);
+  c.sag = ArcSag(g, alpha, a, u_outlet);
+  if (u_outlet < 0.0 && u_attachment > 0.0) {
+    const double sinh_half = std::sinh(0.5 * u_outlet);
+    return {-a * u_outlet, -2.0 * a * sinh_half * sinh_half};
   }
-  return u_O >= 0.0 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(g.h, g.v);
+  return u_outlet >= 0.0 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(g.h, g.v);
 }
 
 // Horizontal reach x = a acosh(1 + k/a) and arclength s = sqrt(k^2 + 2ak) of a catenary arc
@@ -277,11 +285,11 @@ Eigen::Vector2d SolveOnGround(const Geometry& g, double k1, double k2, Catenary&
   c.status = CatenaryStatus::kTouchesGround;
   c.length = g.L;
   const double b = SolveGroundParameter(g, k1, k2, a_guess);
-  const Eigen::Vector2d foot_O(0.0, -k1);
-  const Eigen::Vector2d foot_A(g.h, -k1);
+  const Eigen::Vector2d foot_outlet(0.0, -k1);
+  const Eigen::Vector2d foot_attachment(g.h, -k1);
   const Eigen::Vector2d end(g.h, g.v);
-  Eigen::Vector2d first_touch = foot_O;
-  Eigen::Vector2d last_touch = foot_A;
+  Eigen::Vector2d first_touch = foot_outlet;
+  Eigen::Vector2d last_touch = foot_attachment;
   if (b == -kInf) {
     // No horizontal tension: vertical strands and a lying part longer than the span, laid out
     // straight beyond the foot of A and folded back to it.
@@ -290,10 +298,10 @@ Eigen::Vector2d SolveOnGround(const Geometry& g, double k1, double k2, Catenary&
     const double out = 0.5 * (c.lying_length + g.h);
     const double back = std::max(0.0, 0.5 * (c.lying_length - g.h));
     const Eigen::Vector2d fold(out, -k1);
-    if (k1 > 0.0) AddPiece(c, Segment(Eigen::Vector2d::Zero(), foot_O, k1, 0.0, -k1, 1.0));
-    AddPiece(c, Segment(foot_O, back > 0.0 ? fold : foot_A, out, 0.0, 0.0, 0.0));
-    if (back > 0.0) AddPiece(c, Segment(fold, foot_A, back, 0.0, 0.0, 0.0));
-    if (k2 > 0.0) AddPiece(c, Segment(foot_A, end, k2, 0.0, 0.0, 1.0));
+    if (k1 > 0.0) AddPiece(c, Segment(Eigen::Vector2d::Zero(), foot_outlet, k1, 0.0, -k1, 1.0));
+    AddPiece(c, Segment(foot_outlet, back > 0.0 ? fold : foot_attachment, out, 0.0, 0.0, 0.0));
+    if (back > 0.0) AddPiece(c, Segment(fold, foot_attachment, back, 0.0, 0.0, 0.0));
+    if (k2 > 0.0) AddPiece(c, Segment(foot_attachment, end, k2, 0.0, 0.0, 1.0));
   } else {
     const double a = std::exp(b);
     c.a = a;
@@ -310,7 +318,7 @@ Eigen::Vector2d SolveOnGround(const Geometry& g, double k1, double k2, Catenary&
   c.horizontal_tension = g.w * c.a;
   c.tension_O = g.w * (c.a + k1);
   c.tension_A = g.w * (c.a + k2);
-  const Eigen::Vector2d lowest = 0.5 * (first_touch + last_touch);
+  Eigen::Vector2d lowest = 0.5 * (first_touch + last_touch);
 
   if (g.h == 0.0) {
     c.sag = std::max(0.0, g.v) - lowest.y();

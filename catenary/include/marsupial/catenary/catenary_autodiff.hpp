@@ -9,40 +9,43 @@
 
 namespace marsupial::catenary {
 
-/// Below this value of A = h/(2a) the functions of A use their Taylor series.
+/// Below this value of alpha = h/(2a) (the notes' A) the functions of alpha use their Taylor
+/// series.
 inline constexpr double kSeriesLimit = 0.1;
 
-/// ln(sinh(A)/A) for A >= 0, accurate in absolute and (for small A) relative terms.
+/// ln(sinh(alpha)/alpha) for alpha >= 0, accurate in absolute and (for small alpha) relative terms.
 template <typename T>
-T LogSinhcOf(const T& A) {
+T LogSinhcOf(const T& alpha) {
   using std::expm1;
   using std::log;
-  if (A < kSeriesLimit) {
+  if (alpha < kSeriesLimit) {
     // ln(sinh x / x) = sum 2^(2n) B_2n / (2n (2n)!) x^(2n).
-    const T A2 = A * A;
-    return A2 *
-           (1.0 / 6.0 + A2 * (-1.0 / 180.0 +
-                              A2 * (1.0 / 2835.0 + A2 * (-1.0 / 37800.0 + A2 * (1.0 / 467775.0)))));
+    const T alpha2 = alpha * alpha;
+    return alpha2 * (1.0 / 6.0 +
+                     alpha2 * (-1.0 / 180.0 +
+                               alpha2 * (1.0 / 2835.0 +
+                                         alpha2 * (-1.0 / 37800.0 + alpha2 * (1.0 / 467775.0)))));
   }
-  // sinh(A) / A = (1 - exp(-2A)) / (2A) * exp(A).
-  return A + log(-expm1(-2.0 * A) / (2.0 * A));
+  // sinh(alpha) / alpha = (1 - exp(-2 alpha)) / (2 alpha) * exp(alpha).
+  return alpha + log(-expm1(-2.0 * alpha) / (2.0 * alpha));
 }
 
-/// d/dA ln(sinh(A)/A) = coth(A) - 1/A.
+/// d/dalpha ln(sinh(alpha)/alpha) = coth(alpha) - 1/alpha.
 template <typename T>
-T LogSinhcSlope(const T& A) {
+T LogSinhcSlope(const T& alpha) {
   using std::expm1;
-  if (A < kSeriesLimit) {
-    const T A2 = A * A;
-    return A *
+  if (alpha < kSeriesLimit) {
+    const T alpha2 = alpha * alpha;
+    return alpha *
            (1.0 / 3.0 +
-            A2 * (-1.0 / 45.0 + A2 * (2.0 / 945.0 + A2 * (-1.0 / 4725.0 + A2 * (2.0 / 93555.0)))));
+            alpha2 * (-1.0 / 45.0 + alpha2 * (2.0 / 945.0 + alpha2 * (-1.0 / 4725.0 +
+                                                                      alpha2 * (2.0 / 93555.0)))));
   }
-  const T em = expm1(-2.0 * A);
-  return (2.0 + em) / (-em) - 1.0 / A;
+  const T em = expm1(-2.0 * alpha);
+  return (2.0 + em) / (-em) - 1.0 / alpha;
 }
 
-/// A first guess for the root A of sinh(A)/A = 1 + r_minus_1 (r_minus_1 > 0).
+/// A first guess for the root alpha of sinh(alpha)/alpha = 1 + r_minus_1 (r_minus_1 > 0).
 template <typename T>
 T SinhcStart(const T& r_minus_1) {
   using std::log;
@@ -55,17 +58,17 @@ T SinhcStart(const T& r_minus_1) {
   return log(two_r) + log(log(two_r));
 }
 
-/// The root A > 0 of sinh(A)/A = 1 + r_minus_1 by a fixed number of Newton steps on
-/// ln(sinh A / A) = ln r (convex in A, so the iteration cannot diverge).
+/// The root alpha > 0 of sinh(alpha)/alpha = 1 + r_minus_1 by a fixed number of Newton steps on
+/// ln(sinh alpha / alpha) = ln r (convex in alpha, so the iteration cannot diverge).
 template <typename T>
 T SolveSinhc(const T& r_minus_1, int iterations = 7) {
   using std::log1p;
   const T log_r = log1p(r_minus_1);
-  T A = SinhcStart(r_minus_1);
+  T alpha = SinhcStart(r_minus_1);
   for (int i = 0; i < iterations; ++i) {
-    A = A - (LogSinhcOf(A) - log_r) / LogSinhcSlope(A);
+    alpha = alpha - (LogSinhcOf(alpha) - log_r) / LogSinhcSlope(alpha);
   }
-  return A;
+  return alpha;
 }
 
 /// r - 1 = sqrt(L^2 - v^2)/h - 1 without cancellation; d = sqrt(h^2 + v^2), L > d, h > 0.
@@ -117,21 +120,21 @@ Eigen::Matrix<T, 2, 1> PlanarPointAtFraction(
     if (s <= down) return Eigen::Matrix<T, 2, 1>(0.5 * h * s / down, -s);
     return Eigen::Matrix<T, 2, 1>(0.5 * h + 0.5 * h * (s - down) / (L - down), s - 2.0 * down);
   }
-  const T A = SolveSinhc(SinhcRatioMinusOne(h, v, d, L), iterations);
-  const T a = h / (2.0 * A);
-  const T u_O = AtanhRatio(v, L) - A;
-  const T sigma_O = a * sinh(u_O);  // signed arclength of O from the vertex
-  const T sigma = sigma_O + s;
-  const T y_O = sqrt(a * a + sigma_O * sigma_O);
+  const T alpha = SolveSinhc(SinhcRatioMinusOne(h, v, d, L), iterations);
+  const T a = h / (2.0 * alpha);
+  const T u_outlet = AtanhRatio(v, L) - alpha;
+  const T sigma_outlet = a * sinh(u_outlet);  // signed arclength of O from the vertex
+  const T sigma = sigma_outlet + s;
+  const T y_outlet = sqrt(a * a + sigma_outlet * sigma_outlet);
   const T y = sqrt(a * a + sigma * sigma);
   // Angle travelled from O, without cancellation when both points lie on one side of the vertex.
   T delta;
-  if (sigma * sigma_O > 0.0) {
-    delta = AsinhOf(T(s * (sigma + sigma_O) / (sigma * y_O + sigma_O * y)));
+  if (sigma * sigma_outlet > 0.0) {
+    delta = AsinhOf(T(s * (sigma + sigma_outlet) / (sigma * y_outlet + sigma_outlet * y)));
   } else {
-    delta = AsinhOf(T(sigma / a)) - u_O;
+    delta = AsinhOf(T(sigma / a)) - u_outlet;
   }
-  return Eigen::Matrix<T, 2, 1>(a * delta, s * (sigma + sigma_O) / (y + y_O));
+  return Eigen::Matrix<T, 2, 1>(a * delta, s * (sigma + sigma_outlet) / (y + y_outlet));
 }
 
 /// Point at `fraction` (0..1) of the arclength from O of a tether of length L hanging from
