@@ -85,6 +85,14 @@ TEST(FormatScenario, EveryKindOfFieldRoundTrips) {
   EXPECT_EQ(FormatScenario(back), text);
 }
 
+TEST(FormatScenario, TextThatLooksLikeYamlRoundTrips) {
+  for (const char* path : {"builtin:wall", "/a b/c: d.bt", "/x/#1.bt", "/x/true", "/x/'q\".bt"}) {
+    Scenario scenario;
+    scenario.map.path = path;
+    EXPECT_EQ(ParseScenario(FormatScenario(scenario), "/c.yaml").map.path, path);
+  }
+}
+
 TEST(FormatScenario, WritesEveryBlockWithItsDefaults) {
   const std::string text = FormatScenario(Scenario{});
   for (const char* expected : {"\nmap:\n",
