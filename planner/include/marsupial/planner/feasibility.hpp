@@ -1,0 +1,128 @@
+// FeasibilityChecker: state and motion validity of the tethered UGV + UAV against a World.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "marsupial/maps/world.hpp"
+#include "marsupial/mission/planner_config.hpp"
+#include "marsupial/mission/robot_config.hpp"
+#include "marsupial/mission/tether_config.hpp"
+
+namespace marsupial::planner {
+
+/// Clearances from the obstacles (never the ground) [m].
+struct Clearances {
+  double ugv = 0.0;     ///< UGV body.
+  double uav = 0.0;     ///< UAV centre.
+  double tether = 0.0;  ///< Nearest tether point.
+};
+
+/// Why a joint state is not valid.
+enum class StateStatus {
+  kValid,
+  kUgvNotDrivable,       ///< No drivable ground under the UGV.
+  kUgvTooClose,          ///< UGV body closer to the obstacles than its clearance.
+  kUavOutsideWorkspace,  ///< UAV outside the workspace box.
+  kUavTooClose,          ///< UAV closer to the obstacles than its clearance.
+  kTetherBlocked,        ///< No tether length in range keeps the tether clearance.
+};
+
+/// "valid", "ugv_not_drivable", ...
+const char* ToString(StateStatus status);
+
+/// A checked joint state with its tether.
+struct StateCheck {
+  StateStatus status = StateStatus::kValid;
+  Eigen::Vector3d p_WG = Eigen::Vector3d::Zero();  ///< UGV pose point on the ground [m].
+  Eigen::Vector3d p_WO = Eigen::Vector3d::Zero();  ///< Winch outlet [m].
+  Eigen::Vector3d p_WA = Eigen::Vector3d::Zero();  ///< UAV [m].
+  double tether_length = 0.0;  ///< Shortest length keeping the tether clearance [m].
+  Clearances clearance;        ///< Field clearances (the tether's at tether_length).
+};
+
+/// The clearances a planner must keep and how finely it checks them.
+struct FeasibilityOptions {
+  double ugv_clearance = 0.3;     ///< [m].
+  double uav_clearance = 0.4;     ///< [m].
+  double tether_clearance = 0.2;  ///< [m].
+  /// Added to each clearance while planning, for the distance field's interpolation [m], >= 0.
+  double margin = 0.03;
+  double min_slack_ratio = 1.005;      ///< Tether length >= ratio x straight distance.
+  double max_tether_length = 18.95;    ///< [m].
+  double weight_per_length = 0.654;    ///< Tether weight [N/m].
+  double tether_sample_spacing = 0.1;  ///< Spacing of checked catenary points [m], > 0.
+  double motion_resolution = 0.05;     ///< Spacing of checked states along a motion [m], > 0.
+  double length_tolerance = 0.005;     ///< Precision of the tether length search [m], > 0.
+  /// UGV body as a vertical cylinder around its pose point: radius [m] and height [m]; the
+  /// body starts `ugv_ground_gap` [m] above the ground (steps lower than it are driven over).
+  double ugv_radius = 0.5;
+  double ugv_height = 1.1;
+  double ugv_ground_gap = 0.1;
+  Eigen::Vector3d p_GO = Eigen::Vector3d(0.0, 0.0, 1.25);  ///< Outlet in the UGV frame [m].
+};
+
+/// The options a scenario's robot, tether and planner settings imply.
+FeasibilityOptions MakeFeasibilityOptions(const RobotConfig& robot,
+                                          const TetherConfig& tether,
+                                          const PlannerConfig& planner);
+
+/// Checks states and motions against a World's distance field and ground. The outlet is placed
+/// at p_GO rotated by the UGV heading; with a heading-free state the planner uses yaw 0, exact
+/// for outlets on the UGV's vertical axis (the default).
+class FeasibilityChecker {
+ public:
+  FeasibilityChecker(const maps::World& world, const FeasibilityOptions& options);
+
+  /// Ground height under the UGV at (x, y) [m]; `near_z` picks the level nearest below it.
+  std::optional<double> GroundHeight(const Eigen::Vector2d& xy,
+                                     std::optional<double> near_z = std::nullopt) const;
+  /// UGV body clearance from the field: distance from its axis minus its radius [m].
+  double UgvClearance(const Eigen::Vector3d& p_WG) const;
+  /// UAV clearance from the field [m].
+  double UavClearance(const Eigen::Vector3d& p_WA) const;
+  /// Catenary points from p_WO to p_WA for length L (resting on the ground at ground_z), with
+  /// `count` points (0: from tether_sample_spacing).
+  std::vector<Eigen::Vector3d> TetherPoints(const Eigen::Vector3d& p_WO,
+                                            const Eigen::Vector3d& p_WA,
+                                            double length,
+                                            double ground_z,
+                                            int count = 0) const;
+  /// Smallest field distance over TetherPoints [m].
+  double TetherClearance(const std::vector<Eigen::Vector3d>& points) const;
+  /// Shortest feasible tether length by FindShortestTether, or nullopt.
+  std::optional<double> ShortestTether(const Eigen::Vector3d& p_WO,
+                                       const Eigen::Vector3d& p_WA,
+                                       double ground_z) const;
+
+  /// Checks a joint state; `near_z` as in GroundHeight.
+  StateCheck CheckState(const Eigen::Vector2d& ugv_xy,
+                        const Eigen::Vector3d& p_WA,
+                        std::optional<double> near_z = std::nullopt) const;
+  /// Checks the straight motion between two valid states with the tether length interpolated
+  /// linearly: states every motion_resolution, each with its catenary, and the surface swept
+  /// between consecutive catenaries free of obstacles.
+  bool CheckMotion(const StateCheck& from, const StateCheck& to) const;
+  /// The same for any tether lengths at the ends (used for optimised trajectories).
+  bool CheckMotion(const StateCheck& from,
+                   const StateCheck& to,
+                   double from_length,
+                   double to_length) const;
+
+  /// The outlet of a UGV at p_WG with heading yaw [m].
+  Eigen::Vector3d Outlet(const Eigen::Vector3d& p_WG, double yaw = 0.0) const;
+  const FeasibilityOptions& options() const { return options_; }
+  const maps::World& world() const { return world_; }
+
+ private:
+  bool SweptSurfaceClear(const std::vector<Eigen::Vector3d>& a,
+                         const std::vector<Eigen::Vector3d>& b) const;
+
+  const maps::World& world_;
+  FeasibilityOptions options_;
+};
+
+}  // namespace marsupial::planner

@@ -1,0 +1,75 @@
+// VerifyPath: an independent check of a tethered path against the exact occupied voxels.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "marsupial/maps/clearance.hpp"
+#include "marsupial/maps/occupancy_map.hpp"
+#include "marsupial/planner/feasibility.hpp"
+
+namespace marsupial::planner {
+
+/// One waypoint of the path to check.
+struct VerifyWaypoint {
+  Eigen::Vector3d p_WG = Eigen::Vector3d::Zero();  ///< UGV pose point on the ground [m].
+  double yaw_WG = 0.0;                             ///< UGV heading [rad].
+  Eigen::Vector3d p_WA = Eigen::Vector3d::Zero();  ///< UAV [m].
+  double tether_length = 0.0;                      ///< [m].
+};
+
+/// What is required and how densely it is checked.
+struct VerifyOptions {
+  double ugv_clearance = 0.3;     ///< [m]; the UGV body box is checked when > 0 or check_ugv.
+  double uav_clearance = 0.4;     ///< [m].
+  double tether_clearance = 0.2;  ///< [m].
+  bool check_ugv = true;          ///< Check the UGV body box.
+  Eigen::Vector3d ugv_body_size = Eigen::Vector3d(0.8, 0.6, 1.1);  ///< L x W x H [m].
+  double ugv_ground_gap = 0.1;  ///< The body box starts this far above the pose point [m].
+  Eigen::Vector3d p_GO = Eigen::Vector3d(0.0, 0.0, 1.25);  ///< Outlet in the UGV frame [m].
+  double weight_per_length = 0.654;                        ///< [N/m].
+  double step = 0.05;            ///< States interpolated at most this far apart [m], > 0.
+  double tether_spacing = 0.05;  ///< Catenary polyline points at most this far apart [m], > 0.
+  /// A tether may rest on the ground at the UGV's height (the ground is no obstacle).
+  bool ground_contact = true;
+};
+
+/// Kinds of violation.
+enum class ViolationKind { kUavClearance, kUgvClearance, kTetherClearance, kTetherTooShort };
+
+/// "uav_clearance", "ugv_clearance", "tether_clearance", "tether_too_short".
+const char* ToString(ViolationKind kind);
+
+/// A run of consecutive checked states breaking one rule, with its worst state.
+struct Violation {
+  ViolationKind kind = ViolationKind::kUavClearance;
+  double first_waypoint = 0.0;  ///< Where the run starts, as waypoint index + fraction.
+  double last_waypoint = 0.0;   ///< Where it ends.
+  double worst_value = 0.0;     ///< Clearance [m], or length minus straight distance [m].
+  double required = 0.0;        ///< Required clearance [m], or 0 for the length rule.
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();  ///< Worst point [m].
+  std::string reason;                               ///< One line saying what and where.
+};
+
+/// Result of a verification.
+struct VerifyReport {
+  Clearances minimum;              ///< Smallest exact clearances over all states [m].
+  double min_length_excess = 0.0;  ///< Smallest length minus straight distance [m].
+  std::size_t states_checked = 0;
+  std::vector<Violation> violations;
+  bool ok() const { return violations.empty(); }
+};
+
+/// Checks every waypoint and states interpolated every options.step (positions and tether length
+/// linearly), each with its catenary, against the exact occupied voxel cubes of `obstacles`
+/// (through `collision` for the UGV body box), and every tether length against the straight
+/// outlet-to-UAV distance. Precondition: waypoints not empty.
+VerifyReport VerifyPath(const std::vector<VerifyWaypoint>& waypoints,
+                        const maps::OccupancyMap& obstacles,
+                        const maps::CollisionChecker& collision,
+                        const VerifyOptions& options);
+
+}  // namespace marsupial::planner

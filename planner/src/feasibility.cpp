@@ -1,0 +1,255 @@
+// State and motion validity: UGV on drivable ground, body, UAV and tether clearances.
+#include "marsupial/planner/feasibility.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "marsupial/catenary/curve.hpp"
+#include "marsupial/catenary/solver.hpp"
+#include "marsupial/planner/tether_search.hpp"
+
+namespace marsupial::planner {
+namespace {
+
+constexpr int kMinTetherPoints = 8;
+constexpr int kMaxTetherPoints = 400;
+// UGV body sampled along its vertical axis at this spacing [m].
+constexpr double kUgvAxisSpacing = 0.25;
+
+}  // namespace
+
+const char* ToString(StateStatus status) {
+  switch (status) {
+    case StateStatus::kValid:
+      return "valid";
+    case StateStatus::kUgvNotDrivable:
+      return "ugv_not_drivable";
+    case StateStatus::kUgvTooClose:
+      return "ugv_too_close";
+    case StateStatus::kUavOutsideWorkspace:
+      return "uav_outside_workspace";
+    case StateStatus::kUavTooClose:
+      return "uav_too_close";
+    case StateStatus::kTetherBlocked:
+      return "tether_blocked";
+  }
+  return "";
+}
+
+FeasibilityOptions MakeFeasibilityOptions(const RobotConfig& robot,
+                                          const TetherConfig& tether,
+                                          const PlannerConfig& planner) {
+  FeasibilityOptions options;
+  options.ugv_clearance = robot.ugv.clearance;
+  options.uav_clearance = robot.uav.clearance;
+  options.tether_clearance = tether.clearance;
+  options.min_slack_ratio = tether.min_slack_ratio;
+  options.max_tether_length = tether.max_length;
+  options.weight_per_length = tether.WeightPerLength();
+  options.motion_resolution = planner.motion_check_resolution;
+  options.length_tolerance = planner.length_search_tolerance;
+  options.ugv_radius = robot.ugv.FootprintRadius();
+  options.ugv_height = robot.ugv.body_size.z();
+  options.p_GO = robot.winch.p_GO;
+  return options;
+}
+
+FeasibilityChecker::FeasibilityChecker(const maps::World& world, const FeasibilityOptions& options)
+    : world_(world), options_(options) {}
+
+std::optional<double> FeasibilityChecker::GroundHeight(const Eigen::Vector2d& xy,
+                                                       std::optional<double> near_z) const {
+  if (near_z) return world_.ground.HeightBelow(xy.x(), xy.y(), *near_z);
+  return world_.ground.HeightAt(xy.x(), xy.y());
+}
+
+double FeasibilityChecker::UgvClearance(const Eigen::Vector3d& p_WG) const {
+  const double bottom = p_WG.z() + options_.ugv_ground_gap;
+  const double top = p_WG.z() + std::max(options_.ugv_height, options_.ugv_ground_gap);
+  const int n = std::max(2, static_cast<int>(std::ceil((top - bottom) / kUgvAxisSpacing)) + 1);
+  double clearance = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i) {
+    const double z = bottom + (top - bottom) * i / (n - 1);
+    clearance = std::min(clearance, world_.field.Distance({p_WG.x(), p_WG.y(), z}));
+  }
+  return clearance - options_.ugv_radius;
+}
+
+double FeasibilityChecker::UavClearance(const Eigen::Vector3d& p_WA) const {
+  return world_.field.Distance(p_WA);
+}
+
+std::vector<Eigen::Vector3d> FeasibilityChecker::TetherPoints(const Eigen::Vector3d& p_WO,
+                                                              const Eigen::Vector3d& p_WA,
+                                                              double length,
+                                                              double ground_z,
+                                                              int count) const {
+  if (count <= 0) {
+    count = static_cast<int>(std::ceil(length / options_.tether_sample_spacing)) + 1;
+    count = std::clamp(count, kMinTetherPoints, kMaxTetherPoints);
+  }
+  const catenary::Catenary shape =
+      catenary::SolveCatenary({.p_WO = p_WO,
+                               .p_WA = p_WA,
+                               .length = std::max(length, 1e-6),
+                               .weight_per_length = options_.weight_per_length,
+                               .ground_z = ground_z});
+  return catenary::SamplePoints(shape, count);
+}
+
+double FeasibilityChecker::TetherClearance(const std::vector<Eigen::Vector3d>& points) const {
+  double clearance = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& p : points) clearance = std::min(clearance, world_.field.Distance(p));
+  return clearance;
+}
+
+std::optional<double> FeasibilityChecker::ShortestTether(const Eigen::Vector3d& p_WO,
+                                                         const Eigen::Vector3d& p_WA,
+                                                         double ground_z) const {
+  const double distance = (p_WA - p_WO).norm();
+  const double required = options_.tether_clearance + options_.margin;
+  TetherSearchOptions search;
+  search.tolerance = options_.length_tolerance;
+  const TetherSearchResult result = FindShortestTether(
+      [&](double length) {
+        return TetherClearance(TetherPoints(p_WO, p_WA, length, ground_z)) - required;
+      },
+      options_.min_slack_ratio * distance,
+      options_.max_tether_length,
+      search);
+  if (!result.found) return std::nullopt;
+  return result.length;
+}
+
+Eigen::Vector3d FeasibilityChecker::Outlet(const Eigen::Vector3d& p_WG, double yaw) const {
+  return UgvPointInWorld(p_WG, yaw, options_.p_GO);
+}
+
+StateCheck FeasibilityChecker::CheckState(const Eigen::Vector2d& ugv_xy,
+                                          const Eigen::Vector3d& p_WA,
+                                          std::optional<double> near_z) const {
+  StateCheck check;
+  check.p_WA = p_WA;
+  const std::optional<double> z = GroundHeight(ugv_xy, near_z);
+  if (!z) {
+    check.status = StateStatus::kUgvNotDrivable;
+    return check;
+  }
+  check.p_WG = Eigen::Vector3d(ugv_xy.x(), ugv_xy.y(), *z);
+  check.p_WO = Outlet(check.p_WG);
+  if (!world_.workspace.Contains(p_WA)) {
+    check.status = StateStatus::kUavOutsideWorkspace;
+    return check;
+  }
+  check.clearance.ugv = UgvClearance(check.p_WG);
+  if (check.clearance.ugv < options_.ugv_clearance + options_.margin) {
+    check.status = StateStatus::kUgvTooClose;
+    return check;
+  }
+  check.clearance.uav = UavClearance(p_WA);
+  if (check.clearance.uav < options_.uav_clearance + options_.margin) {
+    check.status = StateStatus::kUavTooClose;
+    return check;
+  }
+  const std::optional<double> length = ShortestTether(check.p_WO, p_WA, *z);
+  if (!length) {
+    check.status = StateStatus::kTetherBlocked;
+    return check;
+  }
+  check.tether_length = *length;
+  check.clearance.tether = TetherClearance(TetherPoints(check.p_WO, p_WA, *length, *z));
+  return check;
+}
+
+bool FeasibilityChecker::CheckMotion(const StateCheck& from, const StateCheck& to) const {
+  return CheckMotion(from, to, from.tether_length, to.tether_length);
+}
+
+bool FeasibilityChecker::CheckMotion(const StateCheck& from,
+                                     const StateCheck& to,
+                                     double from_length,
+                                     double to_length) const {
+  const double ugv_step = (to.p_WG - from.p_WG).norm();
+  const double uav_step = (to.p_WA - from.p_WA).norm();
+  const double longest = std::max({ugv_step, uav_step, std::abs(to_length - from_length)});
+  const int steps = std::max(1, static_cast<int>(std::ceil(longest / options_.motion_resolution)));
+  const double max_length = std::max(from_length, to_length);
+  const int count =
+      std::clamp(static_cast<int>(std::ceil(max_length / options_.tether_sample_spacing)) + 1,
+                 kMinTetherPoints,
+                 kMaxTetherPoints);
+  const double ugv_required = options_.ugv_clearance + options_.margin;
+  const double uav_required = options_.uav_clearance + options_.margin;
+  const double tether_required = options_.tether_clearance + options_.margin;
+
+  std::vector<Eigen::Vector3d> previous =
+      TetherPoints(from.p_WO, from.p_WA, from_length, from.p_WG.z(), count);
+  double z = from.p_WG.z();
+  for (int i = 1; i <= steps; ++i) {
+    const double t = static_cast<double>(i) / steps;
+    const Eigen::Vector2d xy = (from.p_WG + t * (to.p_WG - from.p_WG)).head<2>();
+    const Eigen::Vector3d p_WA = from.p_WA + t * (to.p_WA - from.p_WA);
+    const double length = from_length + t * (to_length - from_length);
+    Eigen::Vector3d p_WG;
+    if (i == steps) {
+      p_WG = to.p_WG;
+    } else {
+      const std::optional<double> ground = GroundHeight(xy, z);
+      if (!ground) return false;
+      p_WG = Eigen::Vector3d(xy.x(), xy.y(), *ground);
+      if (UgvClearance(p_WG) < ugv_required) return false;
+      if (UavClearance(p_WA) < uav_required) return false;
+    }
+    if (std::abs(p_WG.z() - z) > world_.field.resolution() * 2.0 + 0.1) return false;
+    z = p_WG.z();
+    const Eigen::Vector3d p_WO = Outlet(p_WG);
+    if (length > options_.max_tether_length + 1e-9) return false;
+    if (length < options_.min_slack_ratio * (p_WA - p_WO).norm() - 1e-9) return false;
+    std::vector<Eigen::Vector3d> points = TetherPoints(p_WO, p_WA, length, p_WG.z(), count);
+    if (TetherClearance(points) < tether_required) return false;
+    if (!SweptSurfaceClear(previous, points)) return false;
+    previous = std::move(points);
+  }
+  return true;
+}
+
+// Each quad between corresponding samples of two catenaries lies in the ball around its centre
+// through its farthest corner; the quad is free when that ball is (split once when it is not).
+bool FeasibilityChecker::SweptSurfaceClear(const std::vector<Eigen::Vector3d>& a,
+                                           const std::vector<Eigen::Vector3d>& b) const {
+  const auto ball_clear = [&](const Eigen::Vector3d& p00,
+                              const Eigen::Vector3d& p01,
+                              const Eigen::Vector3d& p10,
+                              const Eigen::Vector3d& p11) {
+    const Eigen::Vector3d centre = 0.25 * (p00 + p01 + p10 + p11);
+    const double radius = std::max({(p00 - centre).norm(),
+                                    (p01 - centre).norm(),
+                                    (p10 - centre).norm(),
+                                    (p11 - centre).norm()});
+    return world_.field.Distance(centre) > radius;
+  };
+  for (std::size_t k = 0; k + 1 < a.size(); ++k) {
+    const Eigen::Vector3d& p00 = a[k];
+    const Eigen::Vector3d& p01 = a[k + 1];
+    const Eigen::Vector3d& p10 = b[k];
+    const Eigen::Vector3d& p11 = b[k + 1];
+    if (ball_clear(p00, p01, p10, p11)) continue;
+    // Bilinear split into four quads.
+    const auto lerp = [](const Eigen::Vector3d& p, const Eigen::Vector3d& q) -> Eigen::Vector3d {
+      return 0.5 * (p + q);
+    };
+    const Eigen::Vector3d m0 = lerp(p00, p01);
+    const Eigen::Vector3d m1 = lerp(p10, p11);
+    const Eigen::Vector3d n0 = lerp(p00, p10);
+    const Eigen::Vector3d n1 = lerp(p01, p11);
+    const Eigen::Vector3d c = lerp(m0, m1);
+    if (!ball_clear(p00, m0, n0, c) || !ball_clear(m0, p01, c, n1) || !ball_clear(n0, c, p10, m1) ||
+        !ball_clear(c, n1, m1, p11)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace marsupial::planner

@@ -1,0 +1,189 @@
+// The exact verification of a path: interpolated states, catenaries, exact voxel distances.
+#include "marsupial/planner/verify.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <sstream>
+
+#include "marsupial/catenary/curve.hpp"
+#include "marsupial/catenary/solver.hpp"
+#include "marsupial/mission/robot_config.hpp"
+
+namespace marsupial::planner {
+namespace {
+
+// Distances beyond this do not matter for any rule [m].
+constexpr double kSearchCap = 3.0;
+
+// Tracks one rule's runs of violating states.
+class RunTracker {
+ public:
+  RunTracker(ViolationKind kind, double required) : kind_(kind), required_(required) {}
+  void Add(bool violated,
+           double position,
+           double value,
+           const Eigen::Vector3d& where,
+           std::vector<Violation>& out) {
+    if (!violated) {
+      Close(out);
+      return;
+    }
+    if (!open_) {
+      open_ = Violation{.kind = kind_,
+                        .first_waypoint = position,
+                        .last_waypoint = position,
+                        .worst_value = value,
+                        .required = required_,
+                        .where = where,
+                        .reason = {}};
+    }
+    open_->last_waypoint = position;
+    if (value < open_->worst_value) {
+      open_->worst_value = value;
+      open_->where = where;
+    }
+  }
+  void Close(std::vector<Violation>& out) {
+    if (!open_) return;
+    std::ostringstream reason;
+    reason.precision(3);
+    reason << std::fixed;
+    switch (kind_) {
+      case ViolationKind::kUavClearance:
+        reason << "UAV " << open_->worst_value << " m from the obstacles (required " << required_
+               << " m)";
+        break;
+      case ViolationKind::kUgvClearance:
+        reason << "UGV body " << open_->worst_value << " m from the obstacles (required "
+               << required_ << " m)";
+        break;
+      case ViolationKind::kTetherClearance:
+        reason << "tether " << open_->worst_value << " m from the obstacles (required " << required_
+               << " m)";
+        break;
+      case ViolationKind::kTetherTooShort:
+        reason << "tether length " << -open_->worst_value
+               << " m shorter than the straight outlet-UAV distance";
+        break;
+    }
+    reason << " at waypoints " << open_->first_waypoint << ".." << open_->last_waypoint
+           << ", worst at (" << open_->where.x() << ", " << open_->where.y() << ", "
+           << open_->where.z() << ")";
+    open_->reason = reason.str();
+    out.push_back(*open_);
+    open_.reset();
+  }
+
+ private:
+  ViolationKind kind_;
+  double required_;
+  std::optional<Violation> open_;
+};
+
+}  // namespace
+
+const char* ToString(ViolationKind kind) {
+  switch (kind) {
+    case ViolationKind::kUavClearance:
+      return "uav_clearance";
+    case ViolationKind::kUgvClearance:
+      return "ugv_clearance";
+    case ViolationKind::kTetherClearance:
+      return "tether_clearance";
+    case ViolationKind::kTetherTooShort:
+      return "tether_too_short";
+  }
+  return "";
+}
+
+VerifyReport VerifyPath(const std::vector<VerifyWaypoint>& waypoints,
+                        const maps::OccupancyMap& obstacles,
+                        const maps::CollisionChecker& collision,
+                        const VerifyOptions& options) {
+  VerifyReport report;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  report.minimum = {kInf, kInf, kInf};
+  report.min_length_excess = kInf;
+  RunTracker uav(ViolationKind::kUavClearance, options.uav_clearance);
+  RunTracker ugv(ViolationKind::kUgvClearance, options.ugv_clearance);
+  RunTracker tether(ViolationKind::kTetherClearance, options.tether_clearance);
+  RunTracker length(ViolationKind::kTetherTooShort, 0.0);
+
+  const auto check = [&](const VerifyWaypoint& s, double position) {
+    ++report.states_checked;
+    const double cap = kSearchCap;
+    // UAV.
+    const double d_uav = maps::ExactPointClearance(obstacles, s.p_WA, cap);
+    report.minimum.uav = std::min(report.minimum.uav, d_uav);
+    uav.Add(d_uav < options.uav_clearance, position, d_uav, s.p_WA, report.violations);
+    // UGV body box.
+    if (options.check_ugv) {
+      const double height = options.ugv_body_size.z() - options.ugv_ground_gap;
+      Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+      X_WB.linear() = Eigen::AngleAxisd(s.yaw_WG, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      X_WB.translation() = s.p_WG + Eigen::Vector3d(0, 0, options.ugv_ground_gap + 0.5 * height);
+      const maps::ShapeClearance body = collision.Box(
+          X_WB, Eigen::Vector3d(options.ugv_body_size.x(), options.ugv_body_size.y(), height), cap);
+      const double d_ugv = body.collides ? 0.0 : body.distance;
+      report.minimum.ugv = std::min(report.minimum.ugv, d_ugv);
+      ugv.Add(d_ugv < options.ugv_clearance, position, d_ugv, s.p_WG, report.violations);
+    }
+    // Tether length and shape.
+    const Eigen::Vector3d p_WO = UgvPointInWorld(s.p_WG, s.yaw_WG, options.p_GO);
+    const double excess = s.tether_length - (s.p_WA - p_WO).norm();
+    report.min_length_excess = std::min(report.min_length_excess, excess);
+    length.Add(excess < 0.0, position, excess, s.p_WA, report.violations);
+    std::optional<double> ground_z;
+    if (options.ground_contact) ground_z = s.p_WG.z();
+    const catenary::Catenary shape =
+        catenary::SolveCatenary({.p_WO = p_WO,
+                                 .p_WA = s.p_WA,
+                                 .length = std::max(s.tether_length, 1e-6),
+                                 .weight_per_length = options.weight_per_length,
+                                 .ground_z = ground_z});
+    const int count =
+        std::max(2, static_cast<int>(std::ceil(shape.length / options.tether_spacing)) + 1);
+    const std::vector<Eigen::Vector3d> points = catenary::SamplePoints(shape, count);
+    const maps::PolylineClearance d_tether = maps::ExactPolylineClearance(obstacles, points, cap);
+    report.minimum.tether = std::min(report.minimum.tether, d_tether.distance);
+    tether.Add(d_tether.distance < options.tether_clearance,
+               position,
+               d_tether.distance,
+               d_tether.point,
+               report.violations);
+  };
+
+  check(waypoints.front(), 0.0);
+  for (std::size_t i = 1; i < waypoints.size(); ++i) {
+    const VerifyWaypoint& a = waypoints[i - 1];
+    const VerifyWaypoint& b = waypoints[i];
+    const double longest = std::max((b.p_WG - a.p_WG).norm(), (b.p_WA - a.p_WA).norm());
+    const int steps = std::max(1, static_cast<int>(std::ceil(longest / options.step)));
+    for (int k = 1; k <= steps; ++k) {
+      const double t = static_cast<double>(k) / steps;
+      VerifyWaypoint s = k == steps ? b : a;
+      if (k != steps) {
+        s.p_WG = a.p_WG + t * (b.p_WG - a.p_WG);
+        s.p_WA = a.p_WA + t * (b.p_WA - a.p_WA);
+        s.tether_length = a.tether_length + t * (b.tether_length - a.tether_length);
+        // Heading: the shorter way round.
+        const double turn = std::remainder(b.yaw_WG - a.yaw_WG, 2.0 * M_PI);
+        s.yaw_WG = a.yaw_WG + t * turn;
+      }
+      check(s, static_cast<double>(i - 1) + t);
+    }
+  }
+  uav.Close(report.violations);
+  ugv.Close(report.violations);
+  tether.Close(report.violations);
+  length.Close(report.violations);
+  std::sort(report.violations.begin(), report.violations.end(), [](const auto& x, const auto& y) {
+    return x.first_waypoint < y.first_waypoint;
+  });
+  if (!options.check_ugv) report.minimum.ugv = kInf;
+  return report;
+}
+
+}  // namespace marsupial::planner

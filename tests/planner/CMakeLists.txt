@@ -1,0 +1,11 @@
+marsupial_test(planner_tether_search_test SOURCES tether_search_test.cpp DEPS marsupial::planner
+               LABEL unit)
+
+marsupial_test(planner_sampling_search_test SOURCES sampling_search_test.cpp
+               DEPS marsupial::planner LABEL unit)
+target_include_directories(planner_sampling_search_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
+
+find_package(Ceres REQUIRED)
+marsupial_test(planner_cost_functors_test SOURCES cost_functors_test.cpp
+               DEPS marsupial::planner Ceres::ceres LABEL unit)
+target_include_directories(planner_cost_functors_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)

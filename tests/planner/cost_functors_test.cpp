@@ -1,0 +1,147 @@
+// ceres::GradientChecker on every residual of the trajectory optimiser.
+#include "cost_functors.hpp"
+
+#include <memory>
+#include <vector>
+
+#include <ceres/gradient_checker.h>
+#include <gtest/gtest.h>
+
+#include "marsupial/maps/occupancy_map.hpp"
+
+namespace marsupial::planner {
+namespace {
+
+// A wall at x in [1, 1.2], y in [-1, 1], z in [0, 2] (0.1 m voxels).
+maps::OccupancyMap Wall() {
+  std::vector<Eigen::Vector3d> occupied;
+  for (double x = 1.05; x < 1.2; x += 0.1) {
+    for (double y = -0.95; y < 1.0; y += 0.1) {
+      for (double z = 0.05; z < 2.0; z += 0.1) occupied.emplace_back(x, y, z);
+    }
+  }
+  return maps::OccupancyMap::FromVoxels(0.1, occupied);
+}
+
+class CostFunctors : public ::testing::Test {
+ protected:
+  CostFunctors()
+      : map_(Wall()),
+        field_(maps::DistanceField::Build(
+            map_, {Eigen::Vector3d(-2, -2, -1), Eigen::Vector3d(3, 2, 3)})) {}
+
+  // Probes `cost` at `blocks` against central differences.
+  static void ExpectGradientsMatch(const ceres::CostFunction& cost,
+                                   std::vector<std::vector<double>> blocks,
+                                   double precision = 1e-6) {
+    // GradientChecker differentiates by Ridders' method; its first step must stay inside one
+    // cell of the trilinear field.
+    ceres::NumericDiffOptions numeric;
+    numeric.ridders_relative_initial_step_size = 1e-4;
+    const ceres::GradientChecker checker(
+        &cost, static_cast<const std::vector<const ceres::Manifold*>*>(nullptr), numeric);
+    std::vector<double*> pointers;
+    for (auto& b : blocks) pointers.push_back(b.data());
+    ceres::GradientChecker::ProbeResults results;
+    EXPECT_TRUE(checker.Probe(pointers.data(), precision, &results)) << results.error_log;
+    // Not all-zero Jacobians: the probe point exercises the residual.
+    double total = 0.0;
+    for (const auto& j : results.jacobians) total += j.norm();
+    EXPECT_GT(total, 1e-6);
+  }
+
+  maps::OccupancyMap map_;
+  maps::DistanceField field_;
+};
+
+TEST_F(CostFunctors, FieldDistanceCostMatchesCentralDifferences) {
+  const FieldDistanceCost cost(field_);
+  ExpectGradientsMatch(cost, {{0.3123, 0.2171, 1.0137}});
+}
+
+TEST_F(CostFunctors, SpacingResidual) {
+  const ceres::AutoDiffCostFunction<SpacingResidual<3>, 1, 3, 3> cost(
+      new SpacingResidual<3>{.target = 0.5, .weight = 2.0});
+  ExpectGradientsMatch(cost, {{0.1, 0.2, 0.3}, {0.7, -0.1, 0.9}});
+}
+
+TEST_F(CostFunctors, SmoothnessResidual) {
+  const ceres::AutoDiffCostFunction<SmoothnessResidual<2>, 2, 2, 2, 2> cost(
+      new SmoothnessResidual<2>{.weight = 1.5});
+  ExpectGradientsMatch(cost, {{0.0, 0.0}, {1.0, 0.3}, {2.0, -0.2}});
+}
+
+TEST_F(CostFunctors, PointClearanceResidual) {
+  const ceres::AutoDiffCostFunction<PointClearanceResidual, 1, 3> cost(
+      new PointClearanceResidual(field_, 1.5, 10.0));
+  ExpectGradientsMatch(cost, {{0.3123, 0.2171, 1.0137}});
+}
+
+TEST_F(CostFunctors, UgvClearanceResidual) {
+  const ceres::AutoDiffCostFunction<UgvClearanceResidual<3>, 3, 2> cost(
+      new UgvClearanceResidual<3>(field_, {0.1137, 0.6137, 1.1137}, 1.6, 10.0));
+  ExpectGradientsMatch(cost, {{0.4123, 0.3171}});
+}
+
+TEST_F(CostFunctors, DrivableResidual) {
+  // Drivable floor: x in [-1, 1], y in [-1, 1].
+  std::vector<Eigen::Vector3d> floor;
+  for (double x = -0.95; x < 1.0; x += 0.1) {
+    for (double y = -0.95; y < 1.0; y += 0.1) floor.emplace_back(x, y, -0.05);
+  }
+  const maps::Ground ground =
+      maps::Ground::FromTraversabilityMap(maps::OccupancyMap::FromVoxels(0.1, floor));
+  const DrivableField drivable =
+      DrivableField::Build(ground, {Eigen::Vector3d(-2, -2, -1), Eigen::Vector3d(2, 2, 1)}, 0.1);
+  EXPECT_GT(drivable.Distance({0.0, 0.0}), 0.8);
+  EXPECT_EQ(drivable.Distance({1.5, 0.0}), 0.0);
+  const ceres::AutoDiffCostFunction<DrivableResidual, 1, 2> cost(
+      new DrivableResidual(drivable, 2.0, 20.0));
+  ExpectGradientsMatch(cost, {{0.5237, 0.1123}});
+}
+
+TEST_F(CostFunctors, TimeResidual) {
+  const ceres::AutoDiffCostFunction<TimeResidual, 1, 1> cost(new TimeResidual{.weight = 0.5});
+  ExpectGradientsMatch(cost, {{2.0}});
+}
+
+TEST_F(CostFunctors, VelocityResidual) {
+  const ceres::AutoDiffCostFunction<VelocityResidual<3>, 1, 3, 3, 1> cost(
+      new VelocityResidual<3>{.limit = 0.15, .weight = 1.0});
+  ExpectGradientsMatch(cost, {{0.0, 0.0, 1.0}, {0.5, 0.2, 1.3}, {1.0}});
+}
+
+TEST_F(CostFunctors, WinchRateResidual) {
+  const ceres::AutoDiffCostFunction<VelocityResidual<1>, 1, 1, 1, 1> cost(
+      new VelocityResidual<1>{.limit = 0.3, .weight = 1.0});
+  ExpectGradientsMatch(cost, {{3.0}, {4.2}, {1.5}});
+}
+
+TEST_F(CostFunctors, AccelerationResidual) {
+  const ceres::AutoDiffCostFunction<AccelerationResidual<3>, 1, 3, 3, 3, 1, 1> cost(
+      new AccelerationResidual<3>{.limit = 0.1, .weight = 1.0});
+  ExpectGradientsMatch(cost, {{0.0, 0.0, 1.0}, {0.5, 0.2, 1.3}, {0.6, 0.9, 1.1}, {1.0}, {1.3}});
+}
+
+TEST_F(CostFunctors, TetherClearanceResidualThroughTheCatenary) {
+  const ceres::
+      AutoDiffCostFunction<TetherClearanceResidual, TetherClearanceResidual::kPoints, 2, 3, 1>
+          cost(new TetherClearanceResidual(field_, 0.0, Eigen::Vector3d(0, 0, 1.25), 3.0, 10.0));
+  // UGV at (-1.2, 0.1), UAV at (0.5, 0.3, 2.2), 15 % slack.
+  const double d = (Eigen::Vector3d(0.5, 0.3, 2.2) - Eigen::Vector3d(-1.2, 0.1, 1.25)).norm();
+  ExpectGradientsMatch(cost, {{-1.2, 0.1}, {0.5, 0.3, 2.2}, {1.15 * d}});
+}
+
+TEST_F(CostFunctors, TetherLengthResidual) {
+  const ceres::AutoDiffCostFunction<TetherLengthResidual, 2, 2, 3, 1> cost(
+      new TetherLengthResidual{.z_ground = 0.0,
+                               .p_GO = Eigen::Vector3d(0, 0, 1.25),
+                               .min_slack_ratio = 1.005,
+                               .max_length = 18.0,
+                               .weight = 10.0});
+  // Shorter than the minimum slack: the lower bound is active.
+  ExpectGradientsMatch(cost, {{0.0, 0.0}, {2.0, 1.0, 3.0}, {2.5}});
+}
+
+}  // namespace
+}  // namespace marsupial::planner
