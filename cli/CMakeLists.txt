@@ -7,7 +7,8 @@ marsupial_module(cli
   SOURCES
     src/catenary_command.cpp
     src/command.cpp
-  PUBLIC_DEPS CLI11::CLI11 marsupial::mission marsupial::catenary
+    src/simulate_command.cpp
+  PUBLIC_DEPS CLI11::CLI11 marsupial::mission marsupial::catenary marsupial::sim
   PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(marsupial src/main.cpp)

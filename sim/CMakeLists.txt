@@ -1,15 +1,18 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
 marsupial_module(sim
   SOURCES
     src/contact_geometry.cpp
     src/controllers.cpp
     src/exact/exact_chain.cpp
+    src/live_command.cpp
     src/model.cpp
     src/ode_tether.cpp
     src/recorder.cpp
+    src/simulation.cpp
     src/tether_physics.cpp
   PUBLIC_DEPS Eigen3::Eigen marsupial::mission marsupial::maps
-  PRIVATE_DEPS PkgConfig::ODE fmt::fmt)
+  PRIVATE_DEPS PkgConfig::ODE fmt::fmt nlohmann_json::nlohmann_json)

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
 
   marsupial::cli::CommandStatus status;
   marsupial::cli::AddCatenaryCommand(app, status);
+  marsupial::cli::AddSimulateCommand(app, status);
 
   marsupial::cli::InstallStopHandlers();
   try {

@@ -1,0 +1,171 @@
+// `marsupial simulate`: runs a mission in the physics simulator and writes a run folder.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "marsupial/cli/command.hpp"
+#include "marsupial/cli/commands.hpp"
+#include "marsupial/maps/builtin_worlds.hpp"
+#include "marsupial/maps/world.hpp"
+#include "marsupial/mission/atomic_file.hpp"
+#include "marsupial/mission/input_error.hpp"
+#include "marsupial/mission/mission_io.hpp"
+#include "marsupial/mission/scenario_io.hpp"
+#include "marsupial/sim/live_command.hpp"
+#include "marsupial/sim/model.hpp"
+#include "marsupial/sim/simulation.hpp"
+
+namespace marsupial::cli {
+namespace {
+
+struct SimulateFlags {
+  std::string mission;
+  std::string map;
+  std::string config;
+  std::string winch;
+  std::string backend;
+  std::string output = "simulation";
+  std::string commands;
+  bool realtime = false;
+};
+
+template <class E>
+E ParseEnum(const std::string& flag, const std::string& text) {
+  const std::optional<E> value = EnumFromName<E>(text);
+  if (!value) throw InputError(flag, text, EnumRule<E>());
+  return *value;
+}
+
+// The box the world's distance field covers: around every waypoint, 2 m beyond.
+maps::Box MissionBox(const Mission& mission) {
+  maps::Box box = maps::Box::Empty();
+  for (const Waypoint& w : mission.waypoints) {
+    box = box.Including(w.p_WG).Including(w.p_WA);
+  }
+  return box.Inflated(2.0);
+}
+
+std::ofstream OpenCsv(const std::filesystem::path& path) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+  return out;
+}
+
+ExitCode RunSimulate(const SimulateFlags& flags) {
+  Scenario scenario;
+  if (!flags.config.empty()) scenario = LoadScenario(flags.config);
+  if (!flags.map.empty()) scenario.map.path = flags.map;
+  if (!flags.winch.empty()) scenario.sim.winch_mode = ParseEnum<WinchMode>("--winch", flags.winch);
+  if (!flags.backend.empty()) {
+    scenario.sim.backend = ParseEnum<TetherBackend>("--backend", flags.backend);
+  }
+  if (flags.realtime) scenario.sim.realtime = true;
+  scenario.Validate();
+  const Mission mission = LoadMission(flags.mission);
+
+  std::optional<maps::World> world;
+  if (!scenario.map.path.empty()) {
+    std::filesystem::path path = scenario.map.path;
+    if (scenario.map.IsBuiltin()) {
+      path = maps::MakeBuiltinWorld(scenario.map.BuiltinName(), maps::DefaultBuiltinWorldDir())
+                 .map_path;
+    }
+    maps::WorldOptions options;
+    options.map.unknown = scenario.map.unknown_space == UnknownSpace::kOccupied
+                              ? maps::UnknownSpace::kOccupied
+                              : maps::UnknownSpace::kFree;
+    world = maps::LoadWorld(path, MissionBox(mission), options);
+  }
+  const sim::Model model =
+      sim::MakeModel(scenario.robot, scenario.tether, scenario.sim, world ? &*world : nullptr);
+
+  const std::filesystem::path dir = flags.output;
+  std::filesystem::create_directories(dir);
+  SaveScenario(dir / "config.yaml", scenario);
+  SaveMission(dir / "mission.yaml", mission);
+  std::ofstream uav = OpenCsv(dir / "uav.csv");
+  std::ofstream ugv = OpenCsv(dir / "ugv.csv");
+  std::ofstream events = OpenCsv(dir / "events.csv");
+  std::ofstream tether = OpenCsv(dir / "tether.csv");
+  sim::CsvRecorder recorder(uav, ugv, events, tether);
+
+  sim::SimulationOptions options;
+  options.should_stop = [] { return StopRequested(); };
+  std::unique_ptr<sim::FdCommandSource> commands;
+  int command_fd = -1;
+  if (flags.commands == "-") {
+    commands = std::make_unique<sim::FdCommandSource>(STDIN_FILENO, "stdin");
+  } else if (!flags.commands.empty()) {
+    command_fd = open(flags.commands.c_str(), O_RDONLY | O_NONBLOCK);
+    if (command_fd < 0) throw InputError("--commands", flags.commands, "cannot be opened");
+    commands = std::make_unique<sim::FdCommandSource>(command_fd, flags.commands);
+  }
+  options.commands = commands.get();
+  const sim::SimSummary summary = sim::Simulate(model, mission, std::move(options), &recorder);
+  if (command_fd >= 0) close(command_fd);
+
+  nlohmann::ordered_json json = {
+      {"status", std::string(sim::SimStatusName(summary.status))},
+      {"message", summary.message},
+      {"sim_time", summary.sim_time_s},
+      {"wall_time", summary.wall_time_s},
+      {"real_time_factor", summary.real_time_factor},
+      {"targets_reached", summary.targets_reached},
+      {"targets_missed", summary.targets_missed},
+      {"targets_total", summary.targets_total},
+      {"backend", std::string(EnumName(summary.backend))},
+      {"step", summary.step_s},
+      {"steps", summary.steps},
+      {"winch_mode", std::string(EnumName(scenario.sim.winch_mode))},
+  };
+  WriteFileAtomically(dir / "summary.json", json.dump(2) + "\n");
+  std::cout << fmt::format(
+      "{}: {} of {} targets reached, {:.1f} s simulated in {:.1f} s (real-time factor {:.2f}), "
+      "{} backend{}\n",
+      sim::SimStatusName(summary.status),
+      summary.targets_reached,
+      summary.targets_total,
+      summary.sim_time_s,
+      summary.wall_time_s,
+      summary.real_time_factor,
+      EnumName(summary.backend),
+      summary.message.empty() ? "" : ": " + summary.message);
+
+  switch (summary.status) {
+    case sim::SimStatus::kCompleted:
+      return summary.targets_missed == 0 ? ExitCode::kSuccess : ExitCode::kExpectedFailure;
+    case sim::SimStatus::kInterrupted:
+      return StopRequested() ? StopExitCode() : ExitCode::kInterrupted;
+    default:
+      return ExitCode::kExpectedFailure;
+  }
+}
+
+}  // namespace
+
+void AddSimulateCommand(CLI::App& app, CommandStatus& status) {
+  auto flags = std::make_shared<SimulateFlags>();
+  CLI::App* command =
+      app.add_subcommand("simulate", "Run a mission in the physics simulator; write a run folder");
+  command->add_option("mission", flags->mission, "Mission file (reference format)")->required();
+  command->add_option("--map", flags->map, "Octree map (.bt/.ot) or builtin:<name>; default flat");
+  command->add_option("--config", flags->config, "Scenario file (robot, tether and sim blocks)");
+  command->add_option("--winch", flags->winch, "Winch mode: rtta|ptr (default from the config)");
+  command->add_option("--backend", flags->backend, "Tether physics: ode|exact");
+  command->add_option("-o,--output", flags->output, "Run folder")->capture_default_str();
+  command->add_option(
+      "--commands", flags->commands, "Live JSON-lines commands: - for stdin or a named pipe");
+  command->add_flag("--realtime", flags->realtime, "Pace the run to the wall clock");
+  command->callback([flags, &status] { status.code = RunSimulate(*flags); });
+}
+
+}  // namespace marsupial::cli

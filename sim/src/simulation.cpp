@@ -1,0 +1,650 @@
+// Simulation: builds the ODE world of a run and steps it under the mission tracker.
+#include "marsupial/sim/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <thread>
+
+#include <ode/ode.h>
+
+#include "marsupial/maps/world.hpp"
+#include "marsupial/mission/input_error.hpp"
+
+#include "contact_geometry.hpp"
+#include "tether_physics.hpp"
+
+namespace marsupial::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kTakeoffClimb = 0.5;  // [m] vertical climb off the platform first.
+constexpr double kMaxUavSpeed = 50.0;  // [m/s] faster is divergence.
+constexpr int kStopPollSteps = 100;
+constexpr int kDivergencePollSteps = 10;
+constexpr double kObstacleQueryRange = 1.0;  // [m]
+
+Eigen::Vector3d ToEigen(const dReal* v) { return {v[0], v[1], v[2]}; }
+
+Eigen::Matrix3d RotationOf(dBodyID body) {
+  const dReal* r = dBodyGetRotation(body);
+  Eigen::Matrix3d m;
+  m << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
+  return m;
+}
+
+// ODE is initialised once per process and never closed: worlds come and go.
+void InitOdeOnce() {
+  static const bool done = [] {
+    dInitODE2(0);
+    return true;
+  }();
+  (void)done;
+}
+
+enum class Phase { kOnPlatform, kTakeoff, kTracking, kDone };
+
+// Steps between recorded rows at `rate_hz` [Hz] with steps of `step_s` [s].
+long long RecordEvery(double rate_hz, double step_s) {
+  return std::max(1LL, std::llround(1.0 / (rate_hz * step_s)));
+}
+
+}  // namespace
+
+std::string_view SimStatusName(SimStatus status) {
+  switch (status) {
+    case SimStatus::kRunning:
+      return "running";
+    case SimStatus::kCompleted:
+      return "completed";
+    case SimStatus::kTimedOut:
+      return "timed_out";
+    case SimStatus::kDiverged:
+      return "diverged";
+    case SimStatus::kInterrupted:
+      return "interrupted";
+  }
+  return "";
+}
+
+struct Simulation::Impl {
+  Impl(const Model& m, const Mission& mission, SimulationOptions opts);
+  ~Impl();
+
+  void Step();
+  void UpdateTargets();
+  void ControlUgv(double dt);
+  void ControlWinch(double dt);
+  void ControlUav(double dt);
+  void ReadState(double dt);
+  void CheckDivergence();
+  void Track();
+  void PollCommands();
+  void CheckContacts();
+  void Emit(const std::string& event, int wp, double value, const std::string& detail = "");
+  void Finish(SimStatus s, const std::string& message);
+  Eigen::Vector3d Outlet() const {
+    return UgvPointInWorld(ugv.p_WG, ugv.yaw, model.robot.winch.p_GO);
+  }
+  Eigen::Vector3d Platform() const {
+    return UgvPointInWorld(ugv.p_WG, ugv.yaw, model.robot.winch.p_GP);
+  }
+  double GroundBelow(double x, double y, double z) const {
+    if (model.world == nullptr) return 0.0;
+    return model.world->ground.HeightBelow(x, y, z).value_or(z);
+  }
+
+  const Model& model;
+  Mission mission;
+  SimulationOptions options;
+  double dt = 0.001;
+  long long robot_every = 1;
+  dWorldID world = nullptr;
+  dBodyID ugv_body = nullptr;
+  dBodyID uav_body = nullptr;
+  dJointID landed = nullptr;
+  std::unique_ptr<ContactGeometry> contacts;
+  std::unique_ptr<TetherPhysics> tether;
+  std::unique_ptr<UavController> uav_controller;
+  std::unique_ptr<UgvController> ugv_controller;
+  std::unique_ptr<WinchController> winch_controller;
+
+  SimStatus status = SimStatus::kRunning;
+  std::string message;
+  double t = 0.0;
+  long long steps = 0;
+  Phase phase = Phase::kOnPlatform;
+  int wp = 0;
+  double wp_start = 0.0;
+  int reached = 0;
+  int missed = 0;
+  int raised_wp = -2;
+  int clamped_wp = -2;
+
+  UgvState ugv;
+  UgvMotion ugv_motion;
+  UgvCommand ugv_command;
+  UavState uav;
+  UavCommand uav_command;
+  UavActuation actuation;
+  double max_thrust = 0.0;
+  WinchState winch;
+  double initial_length = 0.0;
+  double min_length = 0.0;
+  double max_length = 0.0;
+  double target_length = 0.0;
+  double yaw_uav = 0.0;
+
+  std::optional<Eigen::Vector3d> live_uav;
+  std::optional<Eigen::Vector2d> live_ugv;
+  std::optional<double> live_length;
+  double live_start = 0.0;
+
+  bool uav_contact = false;
+  bool ugv_contact = false;
+  bool tether_contact = false;
+  std::vector<EventRow> events;
+};
+
+Simulation::Impl::Impl(const Model& m, const Mission& mission_in, SimulationOptions opts)
+    : model(m),
+      mission(mission_in),
+      options(std::move(opts)),
+      dt(m.sim.step_s),
+      robot_every(RecordEvery(m.sim.robot_rate_hz, m.sim.step_s)) {
+  mission.Validate();
+  InitOdeOnce();
+  world = dWorldCreate();
+  dWorldSetGravity(world, 0.0, 0.0, -kGravity);
+  dWorldSetAutoDisableFlag(world, 0);
+
+  // UGV: a kinematic body at waypoint 0 on the ground.
+  const Waypoint& first = mission.waypoints.front();
+  ugv.p_WG = first.p_WG;
+  if (model.world == nullptr) {
+    ugv.p_WG.z() = 0.0;
+  } else {
+    ugv.p_WG.z() = GroundBelow(first.p_WG.x(), first.p_WG.y(), first.p_WG.z() + 0.2);
+  }
+  ugv.yaw = first.yaw_WG;
+  ugv_body = dBodyCreate(world);
+  dMass ugv_mass;
+  const Eigen::Vector3d size = model.robot.ugv.body_size;
+  dMassSetBoxTotal(&ugv_mass, model.robot.ugv.mass, size.x(), size.y(), size.z());
+  dBodySetMass(ugv_body, &ugv_mass);
+  dBodySetKinematic(ugv_body);
+  dBodySetPosition(ugv_body, ugv.p_WG.x(), ugv.p_WG.y(), ugv.p_WG.z());
+  dMatrix3 R;
+  dRFromAxisAndAngle(R, 0.0, 0.0, 1.0, ugv.yaw);
+  dBodySetRotation(ugv_body, R);
+
+  // UAV: a rigid body on the platform, or where the options put it.
+  const Eigen::Vector3d platform = Platform();
+  uav.p_WA = options.uav_start.value_or(platform);
+  const bool on_platform = (uav.p_WA - platform).norm() <= model.robot.winch.platform_radius;
+  if (on_platform) uav.p_WA = platform;
+  yaw_uav = ugv.yaw;
+  uav.q_WA = Eigen::Quaterniond(Eigen::AngleAxisd(yaw_uav, Eigen::Vector3d::UnitZ()));
+  uav_body = dBodyCreate(world);
+  dMass uav_mass;
+  const Eigen::Vector3d I = UavInertia(model.robot.uav.mass, model.robot.uav.radius);
+  dMassSetParameters(&uav_mass, model.robot.uav.mass, 0, 0, 0, I.x(), I.y(), I.z(), 0, 0, 0);
+  dBodySetMass(uav_body, &uav_mass);
+  dBodySetPosition(uav_body, uav.p_WA.x(), uav.p_WA.y(), uav.p_WA.z());
+  dBodySetRotation(uav_body, R);
+  if (on_platform) {
+    landed = dJointCreateFixed(world, nullptr);
+    dJointAttach(landed, uav_body, ugv_body);
+    dJointSetFixed(landed);
+    phase = Phase::kOnPlatform;
+  } else {
+    phase = Phase::kTracking;
+  }
+
+  // Winch and tether.
+  const TetherLayout& layout = model.layout;
+  const int free = std::min<int>(model.tether.initial_free_elements,
+                                 static_cast<int>(layout.element_lengths.size()));
+  const double distance = (uav.p_WA - Outlet()).norm();
+  initial_length = options.deployed_length.value_or(
+      std::max(layout.joint_arc[free], model.sim.rtta_k * distance));
+  max_length =
+      std::min({model.tether.max_length, model.robot.winch.capacity, layout.total_length()});
+  min_length = std::min(layout.joint_arc[free], initial_length);
+  if (initial_length < distance || initial_length > layout.total_length()) {
+    throw InputError("tether",
+                     std::to_string(initial_length),
+                     "the initial hanging length must lie between the outlet-to-UAV distance and "
+                     "the tether's total length");
+  }
+  winch.length = initial_length;
+  target_length = initial_length;
+  contacts = std::make_unique<ContactGeometry>(model);
+  TetherInit init;
+  init.model = &model;
+  init.world = world;
+  init.uav = {uav_body, Eigen::Vector3d::Zero()};
+  init.drum = {ugv_body, model.robot.winch.p_GO};
+  init.deployed_length = initial_length;
+  init.p_W_joints = VShapeJoints(layout, uav.p_WA, Outlet(), initial_length);
+  init.contacts = contacts.get();
+  tether = MakeTetherPhysics(model.sim.backend, init);
+  if (!tether) {
+    throw InputError("sim.backend",
+                     std::string(EnumName(model.sim.backend)),
+                     "this build has no such tether backend");
+  }
+
+  uav_controller = options.uav_controller ? std::move(options.uav_controller)
+                                          : MakeUavController(model.robot.uav, model.sim.gains.uav);
+  ugv_controller = options.ugv_controller ? std::move(options.ugv_controller)
+                                          : MakeUgvController(model.robot.ugv, model.sim.gains.ugv);
+  winch_controller = options.winch_controller
+                         ? std::move(options.winch_controller)
+                         : MakeWinchController(model.robot.winch, model.sim.gains.winch);
+  uav_command.yaw = yaw_uav;
+  uav_command.speed = model.robot.uav.cruise_speed;
+  uav_command.p_WA = uav.p_WA;
+  ugv_command.speed = model.robot.ugv.cruise_speed;
+  ugv_command.p_WG = ugv.p_WG.head<2>();
+  ugv_command.yaw = ugv.yaw;
+  Emit("start", 0, initial_length, on_platform ? "uav on the platform" : "uav airborne");
+}
+
+Simulation::Impl::~Impl() {
+  tether.reset();
+  if (world) dWorldDestroy(world);
+}
+
+void Simulation::Impl::Emit(const std::string& event,
+                            int waypoint,
+                            double value,
+                            const std::string& detail) {
+  events.push_back({t, event, waypoint, value, detail});
+}
+
+void Simulation::Impl::Finish(SimStatus s, const std::string& why) {
+  if (status != SimStatus::kRunning) return;
+  status = s;
+  message = why;
+  phase = Phase::kDone;
+  Emit(std::string(SimStatusName(s)), wp, t, why);
+}
+
+void Simulation::Impl::UpdateTargets() {
+  const int n = static_cast<int>(mission.waypoints.size());
+  const Waypoint& w = mission.waypoints[std::min(wp, n - 1)];
+  if (phase == Phase::kTakeoff || phase == Phase::kOnPlatform) {
+    const Eigen::Vector3d p = Platform();
+    uav_command.p_WA = p + Eigen::Vector3d(0.0, 0.0, kTakeoffClimb);
+  } else {
+    uav_command.p_WA = live_uav.value_or(w.p_WA);
+  }
+  ugv_command.p_WG = live_ugv.value_or(w.p_WG.head<2>());
+  ugv_command.yaw = live_ugv ? ugv.yaw : w.yaw_WG;
+
+  // Winch target: rtta k x distance or the planned length, never shorter than the straight
+  // distance plus the margin, and within what the drum holds.
+  const double distance = (uav.p_WA - Outlet()).norm();
+  double target =
+      model.sim.winch_mode == WinchMode::kRtta ? model.sim.rtta_k * distance : w.tether_length;
+  if (live_length) target = *live_length;
+  if (target < distance) {
+    target = distance * (1.0 + model.sim.short_length_margin);
+    if (raised_wp != wp) {
+      raised_wp = wp;
+      Emit("length_raised", wp, target, "target shorter than the outlet-to-UAV distance");
+    }
+  }
+  if (target < min_length || target > max_length) {
+    target = std::clamp(target, min_length, max_length);
+    if (clamped_wp != wp) {
+      clamped_wp = wp;
+      Emit("length_clamped", wp, target, "target outside the winch's range");
+    }
+  }
+  target_length = target;
+}
+
+void Simulation::Impl::ControlUgv(double step) {
+  const UgvMotion wanted = ugv_controller->Update(ugv, ugv_command, step);
+  // Speed, acceleration and turn-rate limits of the base.
+  Eigen::Vector2d v = wanted.v_WG;
+  if (v.norm() > model.robot.ugv.max_speed) v *= model.robot.ugv.max_speed / v.norm();
+  Eigen::Vector2d dv = v - ugv_motion.v_WG;
+  const double max_dv = model.robot.ugv.max_accel * step;
+  if (dv.norm() > max_dv) dv *= max_dv / dv.norm();
+  ugv_motion.v_WG += dv;
+  ugv_motion.yaw_rate =
+      std::clamp(wanted.yaw_rate, -model.robot.ugv.max_yaw_rate, model.robot.ugv.max_yaw_rate);
+  const Eigen::Vector2d next = ugv.p_WG.head<2>() + ugv_motion.v_WG * step;
+  const double z_next = GroundBelow(next.x(), next.y(), ugv.p_WG.z());
+  const double vz = (z_next - ugv.p_WG.z()) / step;
+  dBodySetLinearVel(ugv_body, ugv_motion.v_WG.x(), ugv_motion.v_WG.y(), vz);
+  dBodySetAngularVel(ugv_body, 0.0, 0.0, ugv_motion.yaw_rate);
+}
+
+void Simulation::Impl::ControlWinch(double step) {
+  const WinchConfig& w = model.robot.winch;
+  double rate = winch_controller->Update(winch, target_length, step);
+  rate = std::clamp(rate, -w.MaxPayoutRate(), w.MaxPayoutRate());
+  const double max_change = w.drum_radius * w.max_accel * step;
+  rate = std::clamp(rate, winch.rate - max_change, winch.rate + max_change);
+  double length = winch.length + rate * step;
+  if (length < min_length || length > max_length) {
+    length = std::clamp(length, min_length, max_length);
+    rate = (length - winch.length) / step;
+  }
+  winch.rate = rate;
+  winch.length = length;
+  winch.drum_angle = (length - initial_length) / w.drum_radius;
+  tether->SetDeployedLength(length);
+}
+
+void Simulation::Impl::ControlUav(double step) {
+  const double hanging_mass = model.tether.linear_density * winch.length;
+  max_thrust = model.robot.uav.thrust_headroom * (model.robot.uav.mass + hanging_mass) * kGravity;
+  if (phase == Phase::kOnPlatform) {
+    actuation = {};
+    return;
+  }
+  actuation = uav_controller->Update(uav, uav_command, max_thrust, step);
+  actuation.thrust = std::clamp(actuation.thrust, 0.0, max_thrust);
+  dBodyAddRelForce(uav_body, 0.0, 0.0, actuation.thrust);
+  dBodyAddRelTorque(
+      uav_body, actuation.torque_A.x(), actuation.torque_A.y(), actuation.torque_A.z());
+}
+
+void Simulation::Impl::ReadState(double step) {
+  const Eigen::Vector3d v_prev = uav.v_WA;
+  uav.p_WA = ToEigen(dBodyGetPosition(uav_body));
+  uav.v_WA = ToEigen(dBodyGetLinearVel(uav_body));
+  uav.a_WA = (uav.v_WA - v_prev) / step;
+  const dReal* q = dBodyGetQuaternion(uav_body);
+  uav.q_WA = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+  uav.w_A = RotationOf(uav_body).transpose() * ToEigen(dBodyGetAngularVel(uav_body));
+
+  const Eigen::Vector3d p = ToEigen(dBodyGetPosition(ugv_body));
+  const Eigen::Matrix3d R = RotationOf(ugv_body);
+  ugv.p_WG = p;
+  ugv.yaw = std::atan2(R(1, 0), R(0, 0));
+  ugv.v_WG = ugv_motion.v_WG;
+  ugv.yaw_rate = ugv_motion.yaw_rate;
+}
+
+void Simulation::Impl::CheckDivergence() {
+  std::string why;
+  if (!uav.p_WA.allFinite() || !uav.v_WA.allFinite() || !uav.q_WA.coeffs().allFinite()) {
+    why = "the UAV's state is not finite";
+  } else if (uav.v_WA.norm() > kMaxUavSpeed) {
+    std::ostringstream s;
+    s << "the UAV moves at " << uav.v_WA.norm() << " m/s";
+    why = s.str();
+  } else if (steps % kDivergencePollSteps == 0) {
+    why = tether->Divergence();
+  }
+  if (!why.empty()) {
+    std::ostringstream s;
+    s << "step " << steps << ": " << why;
+    Finish(SimStatus::kDiverged, s.str());
+  }
+}
+
+void Simulation::Impl::Track() {
+  const int n = static_cast<int>(mission.waypoints.size());
+  if (phase == Phase::kOnPlatform) {
+    dJointDestroy(landed);
+    landed = nullptr;
+    phase = Phase::kTakeoff;
+    Emit("takeoff", wp, 0.0);
+    return;
+  }
+  if (phase == Phase::kTakeoff) {
+    if ((uav.p_WA - uav_command.p_WA).norm() <= model.sim.uav_tolerance) {
+      phase = Phase::kTracking;
+      Emit("airborne", wp, uav.p_WA.z());
+      wp_start = t;
+    }
+    return;
+  }
+  if (phase != Phase::kTracking) return;
+  const double e_uav = (uav.p_WA - uav_command.p_WA).norm();
+  const double e_ugv = (ugv.p_WG.head<2>() - ugv_command.p_WG).norm();
+  const double e_len = std::abs(winch.length - target_length);
+  const bool at_target = e_uav <= model.sim.uav_tolerance && e_ugv <= model.sim.ugv_tolerance &&
+                         e_len <= model.sim.tether_tolerance;
+  const bool live = live_uav || live_ugv || live_length;
+  if (live) {
+    if (at_target || t - live_start > model.sim.waypoint_timeout_s) {
+      Emit(at_target ? "live_target_reached" : "live_target_missed", wp, e_uav);
+      live_uav.reset();
+      live_ugv.reset();
+      live_length.reset();
+      wp_start = t;
+    }
+    return;
+  }
+  if (at_target) {
+    Emit("waypoint_reached", wp, e_uav);
+    ++reached;
+  } else if (t - wp_start > model.sim.waypoint_timeout_s) {
+    std::ostringstream s;
+    s << "uav " << e_uav << " m, ugv " << e_ugv << " m, tether " << e_len << " m from target";
+    Emit("waypoint_missed", wp, e_uav, s.str());
+    ++missed;
+  } else {
+    return;
+  }
+  ++wp;
+  wp_start = t;
+  if (wp >= n) Finish(SimStatus::kCompleted, "");
+}
+
+void Simulation::Impl::PollCommands() {
+  if (options.commands == nullptr) return;
+  CommandPoll poll = options.commands->Poll();
+  for (const std::string& error : poll.errors) Emit("command_rejected", wp, 0.0, error);
+  for (const LiveCommand& c : poll.commands) {
+    if (c.p_WA) live_uav = c.p_WA;
+    if (c.p_WG) live_ugv = c.p_WG;
+    if (c.tether_length) live_length = c.tether_length;
+    live_start = t;
+    Emit("command_received", wp, 0.0);
+  }
+}
+
+void Simulation::Impl::CheckContacts() {
+  auto edge = [&](bool now, bool* state, const char* what) {
+    if (now != *state) {
+      *state = now;
+      Emit(std::string(what) + (now ? "_contact_begin" : "_contact_end"), wp, 0.0);
+    }
+  };
+  edge(tether->contact_count() > 0, &tether_contact, "tether");
+  if (model.world == nullptr) return;
+  const maps::CollisionChecker& collision = model.world->collision;
+  const bool uav_hit =
+      collision.Sphere(uav.p_WA, model.robot.uav.radius, kObstacleQueryRange).collides;
+  edge(uav_hit, &uav_contact, "uav");
+  const Eigen::Vector3d size = model.robot.ugv.body_size;
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.linear() = Eigen::AngleAxisd(ugv.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  // The body box stands on the ground with a small gap so it does not touch the floor itself.
+  X_WB.translation() = ugv.p_WG + Eigen::Vector3d(0.0, 0.0, 0.5 * size.z() + 0.05);
+  const bool ugv_hit = collision.Box(X_WB, size, kObstacleQueryRange).collides;
+  edge(ugv_hit, &ugv_contact, "ugv");
+}
+
+void Simulation::Impl::Step() {
+  if (status != SimStatus::kRunning) return;
+  if (options.should_stop && steps % kStopPollSteps == 0 && options.should_stop()) {
+    Finish(SimStatus::kInterrupted, "stop requested");
+    return;
+  }
+  UpdateTargets();
+  ControlUgv(dt);
+  ControlWinch(dt);
+  ControlUav(dt);
+  tether->Step(dt);
+  ++steps;
+  t = static_cast<double>(steps) * dt;
+  ReadState(dt);
+  CheckDivergence();
+  if (status != SimStatus::kRunning) return;
+  Track();
+  if (steps % robot_every == 0) {
+    CheckContacts();
+    PollCommands();
+  }
+  if (status == SimStatus::kRunning && t >= model.sim.max_sim_time_s) {
+    Finish(SimStatus::kTimedOut, "simulated time limit reached");
+  }
+}
+
+Simulation::Simulation(const Model& model, const Mission& mission, SimulationOptions options)
+    : impl_(std::make_unique<Impl>(model, mission, std::move(options))) {}
+
+Simulation::~Simulation() = default;
+
+SimStatus Simulation::Step() {
+  impl_->Step();
+  return impl_->status;
+}
+
+void Simulation::Interrupt() { impl_->Finish(SimStatus::kInterrupted, "stop requested"); }
+
+SimStatus Simulation::status() const { return impl_->status; }
+double Simulation::time() const { return impl_->t; }
+long long Simulation::steps() const { return impl_->steps; }
+UavState Simulation::uav() const { return impl_->uav; }
+UgvState Simulation::ugv() const { return impl_->ugv; }
+WinchState Simulation::winch() const { return impl_->winch; }
+int Simulation::waypoint() const { return impl_->wp; }
+
+UavRow Simulation::uav_row() const {
+  const Impl& s = *impl_;
+  UavRow row;
+  row.t = s.t;
+  row.p_WA = s.uav.p_WA;
+  row.v_WA = s.uav.v_WA;
+  row.a_WA = s.uav.a_WA;
+  row.q_WA = s.uav.q_WA;
+  row.target = s.uav_command.p_WA;
+  row.waypoint = s.wp;
+  row.thrust = s.actuation.thrust;
+  row.tension = s.tether->UavEndForce().norm();
+  row.airborne = s.phase != Phase::kOnPlatform;
+  return row;
+}
+
+UgvRow Simulation::ugv_row() const {
+  const Impl& s = *impl_;
+  UgvRow row;
+  row.t = s.t;
+  row.p_WG = s.ugv.p_WG;
+  row.yaw = s.ugv.yaw;
+  row.v_WG = s.ugv.v_WG;
+  row.yaw_rate = s.ugv.yaw_rate;
+  row.target = s.ugv_command.p_WG;
+  row.target_yaw = s.ugv_command.yaw;
+  row.waypoint = s.wp;
+  row.tether_length = s.winch.length;
+  row.tether_rate = s.winch.rate;
+  row.drum_angle = s.winch.drum_angle;
+  row.target_length = s.target_length;
+  row.tension_uav = s.tether->UavEndForce().norm();
+  row.tension_drum = s.tether->DrumEndForce().norm();
+  row.tether_contacts = s.tether->contact_count();
+  return row;
+}
+
+void Simulation::TetherJoints(std::vector<TetherJointRow>* joints) const {
+  const Impl& s = *impl_;
+  std::vector<TetherJointState> hanging;
+  s.tether->HangingJoints(&hanging);
+  joints->clear();
+  for (const TetherJointState& j : hanging) joints->push_back({j.p_W, j.tension, false});
+  // The coiled rest: a helix about the drum axis (the UGV's y axis) below the outlet.
+  const TetherLayout& layout = s.model.layout;
+  const double radius = s.model.tether.helix_radius;
+  const double pitch = 2.0 * s.model.tether.joint_radius;
+  const Eigen::Vector3d centre_G = s.model.robot.winch.p_GO - Eigen::Vector3d(0.0, 0.0, radius);
+  for (std::size_t k = hanging.size(); k < layout.joint_arc.size(); ++k) {
+    const double along = layout.joint_arc[k] - s.winch.length;
+    const double angle = along / radius;
+    const Eigen::Vector3d p_G = centre_G + Eigen::Vector3d(-radius * std::sin(angle),
+                                                           pitch * angle / (2.0 * kPi),
+                                                           radius * std::cos(angle));
+    joints->push_back({UgvPointInWorld(s.ugv.p_WG, s.ugv.yaw, p_G), 0.0, true});
+  }
+}
+
+std::vector<EventRow> Simulation::TakeEvents() {
+  std::vector<EventRow> out;
+  out.swap(impl_->events);
+  return out;
+}
+
+SimSummary Simulation::summary() const {
+  const Impl& s = *impl_;
+  SimSummary summary;
+  summary.status = s.status;
+  summary.sim_time_s = s.t;
+  summary.targets_total = static_cast<int>(s.mission.waypoints.size());
+  summary.targets_reached = s.reached;
+  summary.targets_missed = s.missed;
+  summary.backend = s.model.sim.backend;
+  summary.step_s = s.dt;
+  summary.steps = s.steps;
+  summary.message = s.message;
+  return summary;
+}
+
+SimSummary Simulate(const Model& model,
+                    const Mission& mission,
+                    SimulationOptions options,
+                    Recorder* recorder) {
+  using Clock = std::chrono::steady_clock;
+  const auto wall_start = Clock::now();
+  Simulation sim(model, mission, std::move(options));
+  const long long robot_every = RecordEvery(model.sim.robot_rate_hz, model.sim.step_s);
+  const long long tether_every = RecordEvery(model.sim.tether_rate_hz, model.sim.step_s);
+  std::vector<TetherJointRow> joints;
+  auto record = [&] {
+    if (recorder == nullptr) return;
+    for (const EventRow& e : sim.TakeEvents()) recorder->Event(e);
+    const long long n = sim.steps();
+    if (n % robot_every == 0) {
+      recorder->Uav(sim.uav_row());
+      recorder->Ugv(sim.ugv_row());
+    }
+    if (n % tether_every == 0) {
+      sim.TetherJoints(&joints);
+      recorder->Tether(sim.time(), joints);
+    }
+  };
+  record();
+  while (sim.Step() == SimStatus::kRunning) {
+    record();
+    if (model.sim.realtime && sim.steps() % robot_every == 0) {
+      std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(sim.time()));
+    }
+  }
+  // The last state, whatever the period, then the closing events.
+  if (recorder != nullptr) {
+    recorder->Uav(sim.uav_row());
+    recorder->Ugv(sim.ugv_row());
+    sim.TetherJoints(&joints);
+    recorder->Tether(sim.time(), joints);
+    for (const EventRow& e : sim.TakeEvents()) recorder->Event(e);
+    recorder->Flush();
+  }
+  SimSummary summary = sim.summary();
+  summary.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  summary.real_time_factor =
+      summary.wall_time_s > 0.0 ? summary.sim_time_s / summary.wall_time_s : 0.0;
+  return summary;
+}
+
+}  // namespace marsupial::sim
