@@ -1,4 +1,5 @@
 find_package(nlohmann_json REQUIRED)
+find_package(fmt REQUIRED)
 
 # The report front end (report/) bundled by esbuild and embedded in the library, so a report
 # can be written from any folder. The npm modules come from scripts/setup.
@@ -20,12 +21,15 @@ add_custom_command(
 marsupial_module(eval
   SOURCES
     src/csv_table.cpp
+    src/evaluate.cpp
     src/metrics.cpp
     src/metrics_json.cpp
     src/report.cpp
+    src/report_data.cpp
+    src/run_folder.cpp
     src/statistics.cpp
     src/tether_shape.cpp
     ${report_assets}
   PUBLIC_DEPS marsupial::mission marsupial::catenary marsupial::maps Eigen3::Eigen
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
 target_include_directories(marsupial_eval PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -325,6 +325,7 @@ std::vector<Eigen::Vector3d> TetherFrame::Hanging() const {
     if (j < on_drum.size() && on_drum[j]) break;
     hanging.push_back(p_WJ[j]);
   }
+  if (p_WO && (hanging.empty() || (hanging.back() - *p_WO).norm() > 1e-6)) hanging.push_back(*p_WO);
   return hanging;
 }
 

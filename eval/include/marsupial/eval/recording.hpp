@@ -1,6 +1,7 @@
 // Recording: what a simulated run left in its CSV files, as plain data.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,29 +34,32 @@ struct UgvSample {
 
 /// The tether at one recorded time: joint 0 at the UAV, counting towards the drum.
 struct TetherFrame {
-  double t = 0.0;                     ///< Simulated time [s].
-  std::vector<Eigen::Vector3d> p_WJ;  ///< Joint positions [m].
-  std::vector<double> tension;        ///< Tension at each joint [N].
-  std::vector<bool> on_drum;          ///< Whether each joint is wound on the drum.
+  double t = 0.0;                       ///< Simulated time [s].
+  std::vector<Eigen::Vector3d> p_WJ{};  ///< Joint positions [m].
+  std::vector<double> tension{};        ///< Tension at each joint [N].
+  std::vector<bool> on_drum{};          ///< Whether each joint is wound on the drum.
+  /// The winch outlet where the hanging part leaves the UGV [m], when known.
+  std::optional<Eigen::Vector3d> p_WO{};
 
-  /// The hanging joints, from the UAV to the last joint off the drum.
+  /// The hanging joints, from the UAV to the last joint off the drum, then the outlet when known
+  /// (and apart from that joint).
   std::vector<Eigen::Vector3d> Hanging() const;
 };
 
 /// One row of events.csv.
 struct Event {
-  double t = 0.0;      ///< Simulated time [s].
-  std::string kind;    ///< e.g. waypoint_reached, waypoint_missed, contact, clamp, warning.
-  int waypoint = -1;   ///< The waypoint concerned, -1 when none.
-  std::string detail;  ///< Free text.
+  double t = 0.0;        ///< Simulated time [s].
+  std::string kind{};    ///< e.g. waypoint_reached, waypoint_missed, contact, clamp, warning.
+  int waypoint = -1;     ///< The waypoint concerned, -1 when none.
+  std::string detail{};  ///< Free text.
 };
 
 /// Everything recorded during one simulated run.
 struct Recording {
-  std::vector<UavSample> uav;
-  std::vector<UgvSample> ugv;
-  std::vector<TetherFrame> tether;
-  std::vector<Event> events;
+  std::vector<UavSample> uav{};
+  std::vector<UgvSample> ugv{};
+  std::vector<TetherFrame> tether{};
+  std::vector<Event> events{};
 };
 
 }  // namespace marsupial::eval

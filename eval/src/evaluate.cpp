@@ -1,0 +1,146 @@
+// Evaluates a run folder: setup from its configuration, metrics, metrics.json and report.html.
+#include "marsupial/eval/evaluate.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "marsupial/eval/report.hpp"
+#include "marsupial/mission/atomic_file.hpp"
+
+namespace marsupial::eval {
+namespace {
+
+std::string Value(double v, int digits) {
+  return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : std::string("-");
+}
+
+}  // namespace
+
+EvaluationSetup MakeEvaluationSetup(const Scenario& scenario, const Mission& mission) {
+  EvaluationSetup setup;
+  for (const Waypoint& w : mission.waypoints) {
+    setup.waypoints.push_back(
+        {.p_WG = w.p_WG, .yaw_WG = w.yaw_WG, .p_WA = w.p_WA, .tether_length = w.tether_length});
+  }
+  setup.p_GO = scenario.robot.winch.p_GO;
+  setup.ugv_body_size = scenario.robot.ugv.body_size;
+  setup.weight_per_length = scenario.tether.WeightPerLength();
+  if (scenario.map.path.empty()) setup.ground_z = 0.0;
+  setup.uav_clearance = scenario.robot.uav.clearance;
+  setup.ugv_clearance = scenario.robot.ugv.clearance;
+  setup.tether_clearance = scenario.tether.clearance;
+  return setup;
+}
+
+RunOutcome MakeRunOutcome(const RunFolder& run, const Metrics& metrics) {
+  RunOutcome outcome;
+  outcome.folder = run.dir.string();
+  outcome.winch_mode = std::string(EnumName(run.config.sim.winch_mode));
+  outcome.backend = std::string(EnumName(run.config.sim.backend));
+  outcome.wall_time = NAN;
+  outcome.real_time_factor = NAN;
+  if (run.summary) {
+    outcome.sim_status = run.summary->status;
+    outcome.wall_time = run.summary->wall_time_s;
+    outcome.real_time_factor = run.summary->real_time_factor;
+    if (!run.summary->backend.empty()) outcome.backend = run.summary->backend;
+  }
+  const PaperMetrics& p = metrics.paper;
+  if (run.summary && run.summary->status != "completed") {
+    outcome.ok = false;
+    outcome.reason = "simulation " + run.summary->status +
+                     (run.summary->message.empty() ? "" : ": " + run.summary->message);
+  } else if (p.targets_reached < p.targets_total) {
+    outcome.ok = false;
+    outcome.reason = fmt::format("{} of {} targets reached", p.targets_reached, p.targets_total);
+  }
+  return outcome;
+}
+
+std::string FormatMetricsTable(const Metrics& m, const RunOutcome& outcome) {
+  std::ostringstream out;
+  const auto row = [&](const std::string& name, const std::string& value, const char* unit) {
+    out << fmt::format("  {:<34} {:>12} {}\n", name, value, unit);
+  };
+  const PaperMetrics& p = m.paper;
+  out << "paper metrics (section 4)\n";
+  row("sim_time", Value(p.sim_time, 1), "s");
+  row("targets", fmt::format("{}/{}", p.targets_reached, p.targets_total), "");
+  row("dist_uav", Value(p.dist_uav, 2), "m");
+  row("dist_ugv", Value(p.dist_ugv, 2), "m");
+  row("tether_released", Value(p.tether_released, 2), "m");
+  row("tether_collected", Value(p.tether_collected, 2), "m");
+  const CatenaryErrorMetrics& c = m.cat_error;
+  out << fmt::format("cat_error ({} tethers measured, {} skipped)\n", c.frames, c.skipped);
+  row("exact, mean over time", Value(c.perpendicular.mean, 4), "m");
+  row("exact, median over time", Value(c.perpendicular.median, 4), "m");
+  row("exact, mean over time", Value(c.perpendicular_percent.mean, 3), "% of length");
+  row("exact, median over time", Value(c.perpendicular_percent.median, 3), "% of length");
+  row("paper (nearest of 100), median", Value(c.nearest_sample.median, 4), "m");
+  row("paper (nearest of 100), median", Value(c.nearest_sample_percent.median, 3), "% of length");
+  out << "min_dist (to obstacles, not the ground)\n";
+  if (m.min_dist.measured) {
+    row("uav", Value(m.min_dist.uav, 3), "m");
+    row("ugv body", Value(m.min_dist.ugv, 3), "m");
+    row("tether", Value(m.min_dist.tether, 3), "m");
+  } else {
+    out << "  not measured: flat ground without obstacles\n";
+  }
+  const PlanComparison& plan = m.plan;
+  out << "plan against simulation\n";
+  row("uav cross-track, mean / max",
+      Value(plan.uav_cross_track.mean, 3) + " / " + Value(plan.uav_cross_track.max, 3),
+      "m");
+  row("ugv cross-track, mean / max",
+      Value(plan.ugv_cross_track.mean, 3) + " / " + Value(plan.ugv_cross_track.max, 3),
+      "m");
+  row("uav at waypoints, mean / max",
+      Value(plan.uav_waypoint_error.mean, 3) + " / " + Value(plan.uav_waypoint_error.max, 3),
+      "m");
+  row("ugv at waypoints, mean / max",
+      Value(plan.ugv_waypoint_error.mean, 3) + " / " + Value(plan.ugv_waypoint_error.max, 3),
+      "m");
+  row("|length - planned| at waypoints",
+      Value(plan.length_error.mean, 3) + " / " + Value(plan.length_error.max, 3),
+      "m");
+  row("|length - winch target|, mean",
+      Value(plan.length_tracking.mean, 3) + " / " + Value(plan.length_tracking.max, 3),
+      "m");
+  row("tether vs planned catenary",
+      Value(plan.catenary_mean.mean, 3) + " / " + Value(plan.catenary_max.max, 3),
+      "m");
+  if (m.tension.measured) {
+    row("tension at the UAV, min / max",
+        Value(m.tension.uav_min, 2) + " / " + Value(m.tension.uav_max, 2),
+        "N");
+    row("tension, max", Value(m.tension.max, 2), "N");
+  }
+  out << "events:";
+  for (const auto& [kind, count] : m.events) out << " " << kind << "=" << count;
+  out << "\n";
+  if (!outcome.ok || outcome.failed) out << "not ok: " << outcome.reason << "\n";
+  return out.str();
+}
+
+Evaluation EvaluateRunFolder(const std::filesystem::path& dir, const maps::World* world) {
+  const RunFolder run = LoadRunFolder(dir);
+  std::optional<maps::World> loaded;
+  if (world == nullptr) {
+    loaded = LoadScenarioWorld(run.config);
+    if (loaded) world = &*loaded;
+  }
+  Evaluation e;
+  const double sim_time = run.summary ? run.summary->sim_time_s : NAN;
+  e.metrics =
+      ComputeMetrics(run.recording, MakeEvaluationSetup(run.config, run.mission), world, sim_time);
+  e.outcome = MakeRunOutcome(run, e.metrics);
+  WriteFileAtomically(dir / "metrics.json", FormatMetricsJson(e.metrics, e.outcome));
+  const std::string data = BuildReportData(run, e.metrics, e.outcome, world);
+  WriteFileAtomically(dir / "report.html",
+                      RenderReportHtml("marsupial run: " + dir.filename().string(), data));
+  return e;
+}
+
+}  // namespace marsupial::eval

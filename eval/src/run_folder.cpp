@@ -1,0 +1,223 @@
+// Reads a run folder's configuration, mission, summary and recorded CSV files.
+#include "marsupial/eval/run_folder.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "marsupial/maps/builtin_worlds.hpp"
+#include "marsupial/mission/input_error.hpp"
+#include "marsupial/mission/mission_io.hpp"
+#include "marsupial/mission/scenario_io.hpp"
+
+#include "csv_table.hpp"
+
+namespace marsupial::eval {
+namespace {
+
+using internal::CsvTable;
+
+std::vector<UavSample> ReadUav(const std::filesystem::path& path) {
+  const CsvTable table = CsvTable::Read(path);
+  const std::size_t c[] = {table.Column("t"),
+                           table.Column("x"),
+                           table.Column("y"),
+                           table.Column("z"),
+                           table.Column("vx"),
+                           table.Column("vy"),
+                           table.Column("vz"),
+                           table.Column("target_x"),
+                           table.Column("target_y"),
+                           table.Column("target_z"),
+                           table.Column("waypoint")};
+  std::vector<UavSample> samples(table.rows());
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    UavSample& s = samples[r];
+    s.t = table.Number(r, c[0]);
+    s.p_WA = {table.Number(r, c[1]), table.Number(r, c[2]), table.Number(r, c[3])};
+    s.v_WA = {table.Number(r, c[4]), table.Number(r, c[5]), table.Number(r, c[6])};
+    s.p_target = {table.Number(r, c[7]), table.Number(r, c[8]), table.Number(r, c[9])};
+    s.waypoint = static_cast<int>(table.Number(r, c[10]));
+  }
+  return samples;
+}
+
+std::vector<UgvSample> ReadUgv(const std::filesystem::path& path) {
+  const CsvTable table = CsvTable::Read(path);
+  const std::size_t c[] = {table.Column("t"),
+                           table.Column("x"),
+                           table.Column("y"),
+                           table.Column("z"),
+                           table.Column("yaw"),
+                           table.Column("vx"),
+                           table.Column("vy"),
+                           table.Column("target_x"),
+                           table.Column("target_y"),
+                           table.Column("waypoint"),
+                           table.Column("tether_length"),
+                           table.Column("target_length"),
+                           table.Column("tether_rate"),
+                           table.Column("drum_angle")};
+  std::vector<UgvSample> samples(table.rows());
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    UgvSample& s = samples[r];
+    s.t = table.Number(r, c[0]);
+    s.p_WG = {table.Number(r, c[1]), table.Number(r, c[2]), table.Number(r, c[3])};
+    s.yaw = table.Number(r, c[4]);
+    s.v_WG = {table.Number(r, c[5]), table.Number(r, c[6]), 0.0};
+    s.p_target = {table.Number(r, c[7]), table.Number(r, c[8]), s.p_WG.z()};
+    s.waypoint = static_cast<int>(table.Number(r, c[9]));
+    s.tether_length = table.Number(r, c[10]);
+    s.length_target = table.Number(r, c[11]);
+    s.length_rate = table.Number(r, c[12]);
+    s.drum_angle = table.Number(r, c[13]);
+  }
+  return samples;
+}
+
+// One frame per recorded time; a row starting at joint 0 opens a new frame.
+std::vector<TetherFrame> ReadTether(const std::filesystem::path& path) {
+  const CsvTable table = CsvTable::Read(path);
+  const std::size_t c[] = {table.Column("t"),
+                           table.Column("joint"),
+                           table.Column("x"),
+                           table.Column("y"),
+                           table.Column("z"),
+                           table.Column("tension"),
+                           table.Column("on_drum")};
+  std::vector<TetherFrame> frames;
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    const double t = table.Number(r, c[0]);
+    const double joint = table.Number(r, c[1]);
+    if (frames.empty() || joint == 0.0 || frames.back().t != t) {
+      TetherFrame frame;
+      frame.t = t;
+      frames.push_back(std::move(frame));
+    }
+    TetherFrame& f = frames.back();
+    f.p_WJ.emplace_back(table.Number(r, c[2]), table.Number(r, c[3]), table.Number(r, c[4]));
+    f.tension.push_back(table.Number(r, c[5]));
+    f.on_drum.push_back(table.Number(r, c[6]) != 0.0);
+  }
+  return frames;
+}
+
+std::vector<Event> ReadEvents(const std::filesystem::path& path) {
+  const CsvTable table = CsvTable::Read(path);
+  const std::size_t t = table.Column("t");
+  const std::size_t kind = table.Column("event");
+  const std::size_t waypoint = table.Column("waypoint");
+  const std::size_t detail = table.Column("detail");
+  std::vector<Event> events(table.rows());
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    events[r] = {.t = table.Number(r, t),
+                 .kind = table.Text(r, kind),
+                 .waypoint = static_cast<int>(table.Number(r, waypoint)),
+                 .detail = table.Text(r, detail)};
+  }
+  return events;
+}
+
+RunSummary ReadSummary(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(
+        path.string(), 0, "file", "summary.json", std::string("is not JSON: ") + e.what());
+  }
+  const auto number = [&](const char* key) {
+    return j.contains(key) && j[key].is_number() ? j[key].get<double>() : 0.0;
+  };
+  const auto text = [&](const char* key) {
+    return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
+  };
+  RunSummary s;
+  s.status = text("status");
+  s.sim_time_s = number("sim_time");
+  s.wall_time_s = number("wall_time");
+  s.real_time_factor = number("real_time_factor");
+  s.targets_total = static_cast<int>(number("targets_total"));
+  s.targets_reached = static_cast<int>(number("targets_reached"));
+  s.backend = text("backend");
+  s.message = text("message");
+  return s;
+}
+
+// The outlet at each tether frame, from the UGV row nearest in time.
+void AttachOutlets(const Scenario& config, Recording& recording) {
+  if (recording.ugv.empty()) return;
+  for (TetherFrame& frame : recording.tether) {
+    const auto after = std::lower_bound(
+        recording.ugv.begin(), recording.ugv.end(), frame.t, [](const UgvSample& s, double t) {
+          return s.t < t;
+        });
+    const UgvSample& s = after == recording.ugv.end() ? recording.ugv.back() : *after;
+    frame.p_WO = UgvPointInWorld(s.p_WG, s.yaw, config.robot.winch.p_GO);
+  }
+}
+
+void RequireFile(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) {
+    throw InputError(
+        path.string(), 0, "file", path.filename().string(), "missing from the run folder");
+  }
+}
+
+}  // namespace
+
+RunFolder LoadRunFolder(const std::filesystem::path& dir) {
+  if (!std::filesystem::is_directory(dir)) {
+    throw InputError(dir.string(), 0, "folder", dir.string(), "must be a run folder");
+  }
+  RunFolder run;
+  run.dir = dir;
+  for (const char* name :
+       {"config.yaml", "mission.yaml", "uav.csv", "ugv.csv", "tether.csv", "events.csv"}) {
+    RequireFile(dir / name);
+  }
+  run.config = LoadScenario(dir / "config.yaml");
+  run.mission = LoadMission(dir / "mission.yaml");
+  if (std::filesystem::exists(dir / "summary.json"))
+    run.summary = ReadSummary(dir / "summary.json");
+  run.recording.uav = ReadUav(dir / "uav.csv");
+  run.recording.ugv = ReadUgv(dir / "ugv.csv");
+  run.recording.tether = ReadTether(dir / "tether.csv");
+  run.recording.events = ReadEvents(dir / "events.csv");
+  AttachOutlets(run.config, run.recording);
+  return run;
+}
+
+std::optional<maps::World> LoadScenarioWorld(const Scenario& scenario) {
+  const MapConfig& map = scenario.map;
+  if (map.path.empty()) return std::nullopt;
+  maps::WorldOptions options;
+  options.map.unknown = map.unknown_space == UnknownSpace::kOccupied ? maps::UnknownSpace::kOccupied
+                                                                     : maps::UnknownSpace::kFree;
+  const maps::Box workspace{.min = scenario.workspace.min, .max = scenario.workspace.max};
+  if (map.IsBuiltin()) {
+    const maps::BuiltinWorld world =
+        maps::MakeBuiltinWorld(map.BuiltinName(), maps::DefaultBuiltinWorldDir());
+    return maps::LoadWorld(world.map_path, workspace, options);
+  }
+  if (map.obstacles_path.empty() && map.traversability_path.empty()) {
+    return maps::LoadWorld(map.path, workspace, options);
+  }
+  std::optional<maps::OccupancyMap> obstacles;
+  std::optional<maps::OccupancyMap> traversability;
+  if (!map.obstacles_path.empty())
+    obstacles = maps::OccupancyMap::Load(map.obstacles_path, options.map);
+  if (!map.traversability_path.empty()) {
+    traversability = maps::OccupancyMap::Load(map.traversability_path, options.map);
+  }
+  return maps::MakeWorld(maps::OccupancyMap::Load(map.path, options.map),
+                         std::move(obstacles),
+                         std::move(traversability),
+                         workspace,
+                         options);
+}
+
+}  // namespace marsupial::eval
