@@ -35,36 +35,36 @@ std::vector<CatenaryProblem> RandomProblems(int count) {
   return problems;
 }
 
-void BM_SolveCatenary(benchmark::State& state) {
+void SolveCatenaryRandomSweep(benchmark::State& state) {
   const std::vector<CatenaryProblem> problems = RandomProblems(1 << 14);
   std::size_t i = 0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores)
     benchmark::DoNotOptimize(marsupial::catenary::SolveCatenary(problems[i]));
     i = (i + 1) & (problems.size() - 1);
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_SolveCatenary);
+BENCHMARK(SolveCatenaryRandomSweep);
 
-void BM_SolveCatenaryOnGround(benchmark::State& state) {
+void SolveCatenaryOnGround(benchmark::State& state) {
   std::vector<CatenaryProblem> problems = RandomProblems(1 << 12);
   for (CatenaryProblem& problem : problems) {
     const auto free = marsupial::catenary::SolveCatenary(problem);
     problem.ground_z = 0.5 * (free.lowest_point.z() + std::min(problem.p_WO.z(), problem.p_WA.z()));
   }
   std::size_t i = 0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores)
     benchmark::DoNotOptimize(marsupial::catenary::SolveCatenary(problems[i]));
     i = (i + 1) & (problems.size() - 1);
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_SolveCatenaryOnGround);
+BENCHMARK(SolveCatenaryOnGround);
 
-void BM_CatenaryPointAtFraction(benchmark::State& state) {
+void CatenaryPointAtFractionRandomSweep(benchmark::State& state) {
   const std::vector<CatenaryProblem> problems = RandomProblems(1 << 14);
   std::size_t i = 0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores)
     const CatenaryProblem& p = problems[i];
     benchmark::DoNotOptimize(
         marsupial::catenary::CatenaryPointAtFraction<double>(p.p_WO, p.p_WA, p.length, 0.3));
@@ -72,14 +72,15 @@ void BM_CatenaryPointAtFraction(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_CatenaryPointAtFraction);
+BENCHMARK(CatenaryPointAtFractionRandomSweep);
 
-void BM_ClosestPoint(benchmark::State& state) {
+void ClosestPointRandomSweep(benchmark::State& state) {
   const std::vector<CatenaryProblem> problems = RandomProblems(1 << 10);
   std::vector<marsupial::catenary::Catenary> curves;
+  curves.reserve(problems.size());
   for (const CatenaryProblem& p : problems) curves.push_back(marsupial::catenary::SolveCatenary(p));
   std::size_t i = 0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores)
     const auto& c = curves[i];
     const Eigen::Vector3d query = 0.5 * (c.p_WO + c.p_WA) + Eigen::Vector3d(0.1, -0.2, 0.3);
     benchmark::DoNotOptimize(marsupial::catenary::ClosestPoint(c, query));
@@ -87,7 +88,7 @@ void BM_ClosestPoint(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_ClosestPoint);
+BENCHMARK(ClosestPointRandomSweep);
 
 }  // namespace
 

@@ -47,16 +47,35 @@ inline bool operator<=(const Dual& x, const Dual& y) { return x.v <= y.v; }
 inline bool operator>=(const Dual& x, const Dual& y) { return x.v >= y.v; }
 inline bool operator==(const Dual& x, const Dual& y) { return x.v == y.v; }
 inline bool operator!=(const Dual& x, const Dual& y) { return x.v != y.v; }
-inline Dual sqrt(const Dual& x) {
+inline Dual sqrt(  // NOLINT(readability-identifier-naming): std name for ADL
+    const Dual& x) {
   const double r = std::sqrt(x.v);
   return {r, x.d / (2.0 * r)};
 }
-inline Dual log(const Dual& x) { return {std::log(x.v), x.d / x.v}; }
-inline Dual log1p(const Dual& x) { return {std::log1p(x.v), x.d / (1.0 + x.v)}; }
-inline Dual exp(const Dual& x) { return {std::exp(x.v), std::exp(x.v) * x.d}; }
-inline Dual expm1(const Dual& x) { return {std::expm1(x.v), std::exp(x.v) * x.d}; }
-inline Dual sinh(const Dual& x) { return {std::sinh(x.v), std::cosh(x.v) * x.d}; }
-inline Dual cosh(const Dual& x) { return {std::cosh(x.v), std::sinh(x.v) * x.d}; }
+inline Dual log(  // NOLINT(readability-identifier-naming)
+    const Dual& x) {
+  return {std::log(x.v), x.d / x.v};
+}
+inline Dual log1p(  // NOLINT(readability-identifier-naming)
+    const Dual& x) {
+  return {std::log1p(x.v), x.d / (1.0 + x.v)};
+}
+inline Dual exp(  // NOLINT(readability-identifier-naming)
+    const Dual& x) {
+  return {std::exp(x.v), std::exp(x.v) * x.d};
+}
+inline Dual expm1(  // NOLINT(readability-identifier-naming)
+    const Dual& x) {
+  return {std::expm1(x.v), std::exp(x.v) * x.d};
+}
+inline Dual sinh(  // NOLINT(readability-identifier-naming)
+    const Dual& x) {
+  return {std::sinh(x.v), std::cosh(x.v) * x.d};
+}
+inline Dual cosh(  // NOLINT(readability-identifier-naming)
+    const Dual& x) {
+  return {std::cosh(x.v), std::sinh(x.v) * x.d};
+}
 
 }  // namespace dual
 
@@ -67,7 +86,12 @@ struct NumTraits<dual::Dual> : NumTraits<double> {
   using NonInteger = dual::Dual;
   using Nested = dual::Dual;
   using Literal = dual::Dual;
-  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1 };
+  enum {  // NOLINT(readability-identifier-naming): Eigen's names
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1
+  };
 };
 }  // namespace Eigen
 
@@ -82,29 +106,29 @@ TEST(CatenaryAutodiff, DoubleFormulasMatchTheSolver) {
   for (int i = 0; i < 20000; ++i) {
     const CatenaryProblem problem = sweep.Next();
     const Catenary c = SolveCatenary(problem);
-    const double L = problem.length;
+    const double length = problem.length;
     if (c.status == CatenaryStatus::kSlack) {
-      ASSERT_NEAR(CatenaryParameter(c.span, c.rise, L), c.a, 1e-12 * c.a) << i;
+      ASSERT_NEAR(CatenaryParameter(c.span, c.rise, length), c.a, 1e-12 * c.a) << i;
     }
     for (const double fraction : {0.0, 0.25, 0.5, 0.9, 1.0}) {
-      const Eigen::Vector2d q = PlanarPointAtFraction(c.span, c.rise, L, fraction);
-      ASSERT_LT((q - PlanarPointAtArclength(c, fraction * L)).norm(), 1e-9 * L) << i;
+      const Eigen::Vector2d q = PlanarPointAtFraction(c.span, c.rise, length, fraction);
+      ASSERT_LT((q - PlanarPointAtArclength(c, fraction * length)).norm(), 1e-9 * length) << i;
       const Eigen::Vector3d p =
-          CatenaryPointAtFraction<double>(problem.p_WO, problem.p_WA, L, fraction);
-      ASSERT_LT((p - PointAtArclength(c, fraction * L)).norm(), 1e-9 * L) << i;
+          CatenaryPointAtFraction<double>(problem.p_WO, problem.p_WA, length, fraction);
+      ASSERT_LT((p - PointAtArclength(c, fraction * length)).norm(), 1e-9 * length) << i;
     }
   }
 }
 
 TEST(CatenaryAutodiff, FollowsTheTautAndVerticalForms) {
-  const Eigen::Vector3d O(1.0, 2.0, 0.0);
-  const Eigen::Vector3d A(4.0, 6.0, 0.0);
-  const Eigen::Vector3d taut = CatenaryPointAtFraction<double>(O, A, 4.0, 0.5);
-  EXPECT_LT((taut - 0.5 * (O + A)).norm(), 1e-15);
+  const Eigen::Vector3d outlet(1.0, 2.0, 0.0);
+  const Eigen::Vector3d attachment(4.0, 6.0, 0.0);
+  const Eigen::Vector3d taut = CatenaryPointAtFraction<double>(outlet, attachment, 4.0, 0.5);
+  EXPECT_LT((taut - 0.5 * (outlet + attachment)).norm(), 1e-15);
   const Eigen::Vector3d top(1.0, 2.0, 3.0);
-  const Catenary vertical = SolveCatenary({.p_WO = O, .p_WA = top, .length = 5.0});
+  const Catenary vertical = SolveCatenary({.p_WO = outlet, .p_WA = top, .length = 5.0});
   for (const double fraction : {0.1, 0.2, 0.7}) {
-    EXPECT_LT((CatenaryPointAtFraction<double>(O, top, 5.0, fraction) -
+    EXPECT_LT((CatenaryPointAtFraction<double>(outlet, top, 5.0, fraction) -
                PointAtArclength(vertical, 5.0 * fraction))
                   .norm(),
               1e-15);
@@ -113,11 +137,12 @@ TEST(CatenaryAutodiff, FollowsTheTautAndVerticalForms) {
 
 TEST(CatenaryAutodiff, SmallAndLargeSinhcRootsHaveFullPrecision) {
   for (const double r_minus_1 : {1e-12, 1e-8, 1e-4, 0.01, 0.5, 3.0, 1e3, 1e9}) {
-    const double A = SolveSinhc(r_minus_1);
-    // sinh(A)/A - 1 by its series for small A, directly otherwise.
-    const double ratio_minus_1 = A < 1e-2
-                                     ? A * A / 6.0 * (1.0 + A * A / 20.0 * (1.0 + A * A / 42.0))
-                                     : std::sinh(A) / A - 1.0;
+    const double alpha = SolveSinhc(r_minus_1);
+    // sinh(alpha)/alpha - 1 by its series for small alpha, directly otherwise.
+    const double alpha2 = alpha * alpha;
+    const double ratio_minus_1 = alpha < 1e-2
+                                     ? alpha2 / 6.0 * (1.0 + alpha2 / 20.0 * (1.0 + alpha2 / 42.0))
+                                     : std::sinh(alpha) / alpha - 1.0;
     EXPECT_NEAR(ratio_minus_1, r_minus_1, 1e-14 * r_minus_1 + 1e-15 * (1.0 + r_minus_1))
         << r_minus_1;
   }
@@ -134,39 +159,39 @@ TEST(CatenaryAutodiff, DualDerivativesMatchFiniteDifferences) {
   int checked = 0;
   for (int i = 0; i < 2000; ++i) {
     const CatenaryProblem problem = sweep.Next();
-    const double L = problem.length;
+    const double length = problem.length;
     const double d = (problem.p_WA - problem.p_WO).norm();
-    if (L - d < 1e-3 * d) continue;  // finite differences need room below the taut limit
-    const double step = 1e-6 * (L - d);
+    if (length - d < 1e-3 * d) continue;  // finite differences need room below the taut limit
+    const double step = 1e-6 * (length - d);
     ++checked;
     for (int axis = 0; axis < 4; ++axis) {
       // Seed the derivative along one coordinate of A (axis 0..2) or along the length (3).
       const auto point = [&](double offset, double fraction) {
         Eigen::Vector3d a = problem.p_WA;
-        double length = L;
+        double perturbed_length = length;
         if (axis < 3) {
           a[axis] += offset;
         } else {
-          length += offset;
+          perturbed_length += offset;
         }
-        return CatenaryPointAtFraction<double>(problem.p_WO, a, length, fraction);
+        return CatenaryPointAtFraction<double>(problem.p_WO, a, perturbed_length, fraction);
       };
-      Eigen::Matrix<Dual, 3, 1> O_dual;
-      Eigen::Matrix<Dual, 3, 1> A_dual;
+      Eigen::Matrix<Dual, 3, 1> outlet_dual;
+      Eigen::Matrix<Dual, 3, 1> attachment_dual;
       for (int k = 0; k < 3; ++k) {
-        O_dual[k] = Dual(problem.p_WO[k]);
-        A_dual[k] = Dual(problem.p_WA[k], axis == k ? 1.0 : 0.0);
+        outlet_dual[k] = Dual(problem.p_WO[k]);
+        attachment_dual[k] = Dual(problem.p_WA[k], axis == k ? 1.0 : 0.0);
       }
-      const Dual L_dual(L, axis == 3 ? 1.0 : 0.0);
+      const Dual length_dual(length, axis == 3 ? 1.0 : 0.0);
       for (const double fraction : {0.3, 0.75}) {
         const Eigen::Matrix<Dual, 3, 1> p =
-            CatenaryPointAtFraction(O_dual, A_dual, L_dual, fraction);
+            CatenaryPointAtFraction(outlet_dual, attachment_dual, length_dual, fraction);
         for (int k = 0; k < 3; ++k) {
           const double numeric = CentralDifference(
               [&](double offset) { return point(offset, fraction)[k]; }, 0.0, step);
           const double scale = 1.0 + std::abs(numeric);
           ASSERT_NEAR(p[k].d, numeric, 1e-5 * scale) << i << " axis " << axis << " k " << k;
-          ASSERT_NEAR(p[k].v, point(0.0, fraction)[k], 1e-12 * L) << i;
+          ASSERT_NEAR(p[k].v, point(0.0, fraction)[k], 1e-12 * length) << i;
         }
       }
     }
@@ -175,14 +200,15 @@ TEST(CatenaryAutodiff, DualDerivativesMatchFiniteDifferences) {
 }
 
 TEST(CatenaryAutodiff, DualDerivativeOfTheParameterIsTheImplicitOneWhenNearlyTaut) {
-  // Level span: sinh(A)/A = L/h, so dA/dL = 1 / (L (coth A - 1/A)) and a = h / (2A).
+  // Level span: sinh(alpha)/alpha = L/h, so dalpha/dL = 1 / (L (coth alpha - 1/alpha)) and
+  // a = h / (2 alpha).
   const double h = 10.0;
   for (const double excess : {1e-6, 1e-4, 1e-2, 1.0}) {
-    const double L = h * (1.0 + excess);
-    const Dual a = CatenaryParameter(Dual(h), Dual(0.0), Dual(L, 1.0));
-    const double A = h / (2.0 * a.v);
-    const double dA_dL = 1.0 / (L * (1.0 / std::tanh(A) - 1.0 / A));
-    const double expected = -h / (2.0 * A * A) * dA_dL;
+    const double length = h * (1.0 + excess);
+    const Dual a = CatenaryParameter(Dual(h), Dual(0.0), Dual(length, 1.0));
+    const double alpha = h / (2.0 * a.v);
+    const double dalpha_dlength = 1.0 / (length * (1.0 / std::tanh(alpha) - 1.0 / alpha));
+    const double expected = -h / (2.0 * alpha * alpha) * dalpha_dlength;
     EXPECT_NEAR(a.d, expected, 1e-7 * std::abs(expected)) << excess;
   }
 }

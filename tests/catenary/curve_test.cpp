@@ -59,9 +59,9 @@ TEST(SamplePoints, AreEvenlySpacedInArclengthFromOToA) {
   EXPECT_EQ(points.front(), c.p_WO);
   EXPECT_EQ(points.back(), c.p_WA);
   const testing::XFormArc x_form = XFormOf(c.pieces[0]);
-  for (int i = 0; i + 1 < n; ++i) {
-    const double x0 = (points[static_cast<std::size_t>(i)] - c.p_WO).dot(c.e_WH);
-    const double x1 = (points[static_cast<std::size_t>(i + 1)] - c.p_WO).dot(c.e_WH);
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const double x0 = (points[i] - c.p_WO).dot(c.e_WH);
+    const double x1 = (points[i + 1] - c.p_WO).dot(c.e_WH);
     EXPECT_NEAR(x_form.ArcLength(x0, x1, 1e-14), 10.0 / (n - 1), 1e-11) << i;
   }
 }
