@@ -155,6 +155,8 @@ Simulation::Impl::Impl(const Model& m, const Mission& mission_in, SimulationOpti
       robot_every(RecordEvery(m.sim.robot_rate_hz, m.sim.step_s)) {
   mission.Validate();
   InitOdeOnce();
+  // QuickStep reorders constraints with ODE's global random generator: seed it per run.
+  dRandSetSeed(0);
   world = dWorldCreate();
   dWorldSetGravity(world, 0.0, 0.0, -kGravity);
   dWorldSetAutoDisableFlag(world, 0);

@@ -9,5 +9,16 @@ target_include_directories(sim_ode_tether_test PRIVATE ${PROJECT_SOURCE_DIR}/sim
 
 marsupial_test(sim_exact_chain_test
   SOURCES exact_chain_test.cpp
+  DEPS marsupial::sim PkgConfig::ODE
+  LABEL unit)
+
+marsupial_test(sim_simulation_test
+  SOURCES simulation_test.cpp
   DEPS marsupial::sim
   LABEL unit)
+
+marsupial_test(sim_missions_test
+  SOURCES missions_test.cpp
+  DEPS marsupial::sim
+  LABEL long
+  TIMEOUT 3000)
