@@ -10,3 +10,4 @@ function(marsupial_bench name)
 endfunction()
 
 marsupial_bench(catenary_bench SOURCES catenary_bench.cpp DEPS marsupial::catenary)
+marsupial_bench(sim_bench SOURCES sim_bench.cpp DEPS marsupial::sim)
