@@ -7,8 +7,11 @@ marsupial_module(cli
   SOURCES
     src/catenary_command.cpp
     src/command.cpp
+    src/evaluate_command.cpp
+    src/run_command.cpp
     src/simulate_command.cpp
   PUBLIC_DEPS CLI11::CLI11 marsupial::mission marsupial::catenary marsupial::sim
+    marsupial::eval marsupial::planner
   PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(marsupial src/main.cpp)

@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
   marsupial::cli::CommandStatus status;
   marsupial::cli::AddCatenaryCommand(app, status);
   marsupial::cli::AddSimulateCommand(app, status);
+  marsupial::cli::AddRunCommand(app, status);
+  marsupial::cli::AddEvaluateCommand(app, status);
 
   marsupial::cli::InstallStopHandlers();
   try {

@@ -1,3 +1,15 @@
 marsupial_test(eval_report_test SOURCES report_test.cpp DEPS marsupial::eval LABEL unit)
 marsupial_test(eval_statistics_test SOURCES statistics_test.cpp DEPS marsupial::eval LABEL unit)
+marsupial_test(eval_metrics_test SOURCES metrics_test.cpp DEPS marsupial::eval LABEL unit)
 marsupial_test(eval_tether_shape_test SOURCES tether_shape_test.cpp DEPS marsupial::eval LABEL unit)
+
+# report.html of a whole run opened in headless Chromium (Debian chromium, from scripts/setup).
+if(TARGET marsupial)
+  find_program(MARSUPIAL_NODE node REQUIRED)
+  add_test(NAME eval_report_browser_test
+           COMMAND ${CMAKE_COMMAND} -DMARSUPIAL=$<TARGET_FILE:marsupial> -DNODE=${MARSUPIAL_NODE}
+                   -DCHECKER=${PROJECT_SOURCE_DIR}/report/test/check_report.mjs
+                   -DDIR=${CMAKE_CURRENT_BINARY_DIR}/report_browser
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.cmake)
+  set_tests_properties(eval_report_browser_test PROPERTIES LABELS long TIMEOUT 1200)
+endif()

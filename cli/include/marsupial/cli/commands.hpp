@@ -13,4 +13,10 @@ void AddCatenaryCommand(CLI::App& app, CommandStatus& status);
 /// `marsupial simulate`: a mission in the physics simulator, written to a run folder.
 void AddSimulateCommand(CLI::App& app, CommandStatus& status);
 
+/// `marsupial run`: plan, simulate, evaluate and report a scenario in one run folder.
+void AddRunCommand(CLI::App& app, CommandStatus& status);
+
+/// `marsupial evaluate`: a run folder's metrics.json and report.html, recomputed from its files.
+void AddEvaluateCommand(CLI::App& app, CommandStatus& status);
+
 }  // namespace marsupial::cli

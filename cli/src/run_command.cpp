@@ -1,0 +1,334 @@
+// `marsupial run`: plan a scenario, simulate the plan, evaluate the run and write its report.
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "marsupial/cli/command.hpp"
+#include "marsupial/cli/commands.hpp"
+#include "marsupial/eval/evaluate.hpp"
+#include "marsupial/eval/metrics_json.hpp"
+#include "marsupial/maps/builtin_worlds.hpp"
+#include "marsupial/maps/world.hpp"
+#include "marsupial/mission/atomic_file.hpp"
+#include "marsupial/mission/input_error.hpp"
+#include "marsupial/mission/mission_io.hpp"
+#include "marsupial/mission/scenario_io.hpp"
+#include "marsupial/planner/plan.hpp"
+#include "marsupial/sim/model.hpp"
+#include "marsupial/sim/simulation.hpp"
+
+namespace marsupial::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr const char* kDefaultWorld = "open_field";
+
+struct RunFlags {
+  std::string scenario;
+  std::string world;
+  std::string output = "run";
+  std::string winch;
+  std::string backend;
+};
+
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+// Progress lines on a terminal only; nothing when stderr is a file or a pipe.
+class Progress {
+ public:
+  Progress() : enabled_(isatty(STDERR_FILENO) == 1) {}
+  void Stage(const std::string& text) const {
+    if (enabled_) std::cerr << "\r\033[K" << text << "\n";
+  }
+  void Line(const std::string& text) const {
+    if (enabled_) std::cerr << "\r\033[K" << text << std::flush;
+  }
+  void Done() const {
+    if (enabled_) std::cerr << "\r\033[K";
+  }
+  bool enabled() const { return enabled_; }
+
+ private:
+  bool enabled_;
+};
+
+// Passes rows on to the CSV files and shows simulated time against the mission's length.
+class ProgressRecorder final : public sim::Recorder {
+ public:
+  ProgressRecorder(sim::Recorder& inner, const Progress& progress, double mission_time_s)
+      : inner_(inner), progress_(progress), mission_time_s_(mission_time_s), start_(Clock::now()) {}
+  void Uav(const sim::UavRow& row) override {
+    inner_.Uav(row);
+    if (!progress_.enabled()) return;
+    const auto now = Clock::now();
+    if (now - last_ < std::chrono::milliseconds(250)) return;
+    last_ = now;
+    const double wall = Seconds(start_);
+    const double rate = wall > 0 ? row.t / wall : 0.0;
+    std::string line = fmt::format("simulating: {:.1f} s simulated", row.t);
+    if (mission_time_s_ > 0) {
+      line += fmt::format(" of about {:.0f} s planned, waypoint {}", mission_time_s_, row.waypoint);
+      if (rate > 0 && row.t < mission_time_s_) {
+        line += fmt::format(", ETA {:.0f} s", (mission_time_s_ - row.t) / rate);
+      }
+    }
+    line += fmt::format(" (x{:.1f} real time)", rate);
+    progress_.Line(line);
+  }
+  void Ugv(const sim::UgvRow& row) override { inner_.Ugv(row); }
+  void Event(const sim::EventRow& row) override { inner_.Event(row); }
+  void Tether(double t, const std::vector<sim::TetherJointRow>& joints) override {
+    inner_.Tether(t, joints);
+  }
+  void Flush() override { inner_.Flush(); }
+
+ private:
+  sim::Recorder& inner_;
+  const Progress& progress_;
+  double mission_time_s_;
+  Clock::time_point start_;
+  Clock::time_point last_{};
+};
+
+template <class E>
+E ParseEnum(const std::string& flag, const std::string& text) {
+  const std::optional<E> value = EnumFromName<E>(text);
+  if (!value) throw InputError(flag, text, EnumRule<E>());
+  return *value;
+}
+
+// The scenario of a built-in world: its map, workspace, start and goal, defaults elsewhere.
+Scenario BuiltinScenario(const std::string& name) {
+  if (!maps::IsBuiltinWorld(name)) {
+    std::string names;
+    for (const std::string& n : maps::BuiltinWorldNames()) names += (names.empty() ? "" : "|") + n;
+    throw InputError("--world", name, "must be one of " + names);
+  }
+  const maps::BuiltinWorld world = maps::MakeBuiltinWorld(name, maps::DefaultBuiltinWorldDir());
+  Scenario s;
+  s.map.path = "builtin:" + name;
+  s.workspace = {world.workspace.min, world.workspace.max};
+  s.start.p_WG_xy = world.ugv_start.head<2>();
+  s.start.yaw_WG = world.ugv_start_yaw;
+  s.goal.p_WA = world.uav_goal;
+  return s;
+}
+
+maps::World LoadWorld(const Scenario& scenario) {
+  std::optional<maps::World> world = eval::LoadScenarioWorld(scenario);
+  if (world) return std::move(*world);
+  maps::WorldOptions options;
+  return maps::MakeFlatWorld({scenario.workspace.min, scenario.workspace.max}, 0.05, options);
+}
+
+Mission ToMission(const planner::PlanResult& result) {
+  Mission mission;
+  for (const planner::PlannedWaypoint& w : result.waypoints) {
+    mission.waypoints.push_back({.p_WG = w.p_WG,
+                                 .yaw_WG = w.yaw_WG,
+                                 .p_WA = w.p_WA,
+                                 .tether_length = w.tether_length,
+                                 .time_s = w.time_s});
+  }
+  return mission;
+}
+
+nlohmann::ordered_json PlanJson(const Scenario& scenario,
+                                const planner::PlanResult& r,
+                                double world_build_s) {
+  const planner::PathFigures& out = r.optimized_kept ? r.after : r.before;
+  nlohmann::ordered_json j = {
+      {"status", planner::ToString(r.status)},
+      {"reason", r.reason},
+      {"planner", std::string(EnumName(scenario.planner.planner))},
+      {"seed", scenario.seed},
+      {"time_to_first_solution_s", r.time_to_first_solution_s},
+      {"planning_time_s", r.planning_time_s},
+      {"optimization_time_s", r.optimization_time_s},
+      {"world_build_time_s", world_build_s},
+      {"iterations", r.iterations},
+      {"waypoints", r.waypoints.size()},
+      {"unknown_fraction", r.unknown_fraction},
+      {"optimized", r.optimized},
+      {"optimized_kept", r.optimized_kept},
+      {"optimization_note", r.optimization_note},
+  };
+  if (!r.waypoints.empty()) {
+    j["ugv_path_length_m"] = out.ugv_length;
+    j["uav_path_length_m"] = out.uav_length;
+    j["tether_length_range_m"] = {out.min_tether_length, out.max_tether_length};
+    j["min_clearance_uav_m"] = out.clearance.uav;
+    j["min_clearance_ugv_m"] = out.clearance.ugv;
+    j["min_clearance_tether_m"] = out.clearance.tether;
+  }
+  return j;
+}
+
+// Leaves metrics.json and report.html naming the stage that failed.
+ExitCode Fail(const std::filesystem::path& dir,
+              eval::RunStage stage,
+              const std::string& reason,
+              const Scenario& scenario) {
+  eval::RunOutcome outcome;
+  outcome.ok = false;
+  outcome.failed = true;
+  outcome.stage = stage;
+  outcome.reason = reason;
+  outcome.folder = dir.string();
+  outcome.winch_mode = std::string(EnumName(scenario.sim.winch_mode));
+  outcome.backend = std::string(EnumName(scenario.sim.backend));
+  outcome.wall_time = NAN;
+  outcome.real_time_factor = NAN;
+  WriteFileAtomically(dir / "metrics.json", eval::FormatFailureJson(outcome));
+  eval::WriteFailureReport(dir, outcome);
+  std::cerr << "marsupial run: " << eval::ToString(stage) << " failed: " << reason << "\n";
+  return ExitCode::kExpectedFailure;
+}
+
+std::ofstream OpenCsv(const std::filesystem::path& path) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+  return out;
+}
+
+ExitCode RunAll(const RunFlags& flags) {
+  if (!flags.scenario.empty() && !flags.world.empty()) {
+    throw InputError("--world", flags.world, "cannot be given with a scenario file");
+  }
+  Scenario scenario = flags.scenario.empty()
+                          ? BuiltinScenario(flags.world.empty() ? kDefaultWorld : flags.world)
+                          : LoadScenario(flags.scenario);
+  if (!flags.winch.empty()) scenario.sim.winch_mode = ParseEnum<WinchMode>("--winch", flags.winch);
+  if (!flags.backend.empty()) {
+    scenario.sim.backend = ParseEnum<TetherBackend>("--backend", flags.backend);
+  }
+  scenario.Validate();
+
+  const Progress progress;
+  const std::filesystem::path dir = flags.output;
+  std::filesystem::create_directories(dir);
+  SaveScenario(dir / "config.yaml", scenario);
+
+  // Plan.
+  progress.Stage(fmt::format("loading the world ({})",
+                             scenario.map.path.empty() ? "flat ground" : scenario.map.path));
+  const auto t_world = Clock::now();
+  const maps::World world = LoadWorld(scenario);
+  const double world_build_s = Seconds(t_world);
+  progress.Stage(fmt::format("planning with {} (time limit {:.0f} s)",
+                             EnumName(scenario.planner.planner),
+                             scenario.planner.time_limit_s));
+  const planner::PlanResult plan = planner::Plan(scenario, world);
+  WriteFileAtomically(dir / "plan.json", PlanJson(scenario, plan, world_build_s).dump(2) + "\n");
+  if (plan.status != planner::PlanStatus::kSolved) {
+    return Fail(dir,
+                eval::RunStage::kPlan,
+                std::string(planner::ToString(plan.status)) + ": " + plan.reason,
+                scenario);
+  }
+  const Mission mission = ToMission(plan);
+  SaveMission(dir / "plan.yaml", mission);
+  SaveMission(dir / "mission.yaml", mission);
+  progress.Stage(fmt::format("planned {} waypoints in {:.2f} s: {}",
+                             mission.waypoints.size(),
+                             plan.planning_time_s + plan.optimization_time_s,
+                             plan.reason));
+  if (StopRequested()) return StopExitCode();
+
+  // Simulate.
+  const sim::Model model = sim::MakeModel(scenario.robot, scenario.tether, scenario.sim, &world);
+  sim::SimSummary summary;
+  {
+    std::ofstream uav = OpenCsv(dir / "uav.csv");
+    std::ofstream ugv = OpenCsv(dir / "ugv.csv");
+    std::ofstream events = OpenCsv(dir / "events.csv");
+    std::ofstream tether = OpenCsv(dir / "tether.csv");
+    sim::CsvRecorder csv(uav, ugv, events, tether);
+    const double mission_time_s = mission.HasTimes() ? *mission.waypoints.back().time_s : 0.0;
+    ProgressRecorder recorder(csv, progress, mission_time_s);
+    sim::SimulationOptions options;
+    options.should_stop = [] { return StopRequested(); };
+    if (scenario.start.p_WA) options.uav_start = *scenario.start.p_WA;
+    summary = sim::Simulate(model, mission, std::move(options), &recorder);
+    recorder.Flush();
+  }
+  progress.Done();
+  const nlohmann::ordered_json summary_json = {
+      {"status", std::string(sim::SimStatusName(summary.status))},
+      {"message", summary.message},
+      {"sim_time", summary.sim_time_s},
+      {"wall_time", summary.wall_time_s},
+      {"real_time_factor", summary.real_time_factor},
+      {"targets_reached", summary.targets_reached},
+      {"targets_missed", summary.targets_missed},
+      {"targets_total", summary.targets_total},
+      {"backend", std::string(EnumName(summary.backend))},
+      {"step", summary.step_s},
+      {"steps", summary.steps},
+      {"winch_mode", std::string(EnumName(scenario.sim.winch_mode))},
+  };
+  WriteFileAtomically(dir / "summary.json", summary_json.dump(2) + "\n");
+  progress.Stage(fmt::format("simulated {:.1f} s in {:.1f} s: {}, {} of {} targets",
+                             summary.sim_time_s,
+                             summary.wall_time_s,
+                             sim::SimStatusName(summary.status),
+                             summary.targets_reached,
+                             summary.targets_total));
+  if (summary.status == sim::SimStatus::kInterrupted) {
+    Fail(dir, eval::RunStage::kSimulate, "interrupted", scenario);
+    return StopRequested() ? StopExitCode() : ExitCode::kInterrupted;
+  }
+
+  // Evaluate and report; a simulation that did not complete is still evaluated up to its end.
+  progress.Stage("evaluating");
+  eval::Evaluation evaluation;
+  try {
+    evaluation = eval::EvaluateRunFolder(dir, &world);
+  } catch (const std::exception& e) {
+    return Fail(dir, eval::RunStage::kEvaluate, e.what(), scenario);
+  }
+  if (summary.status != sim::SimStatus::kCompleted) {
+    evaluation.outcome.ok = false;
+    evaluation.outcome.failed = true;
+    evaluation.outcome.stage = eval::RunStage::kSimulate;
+    evaluation.outcome.reason = std::string(sim::SimStatusName(summary.status)) +
+                                (summary.message.empty() ? "" : ": " + summary.message);
+    WriteFileAtomically(dir / "metrics.json",
+                        eval::FormatMetricsJson(evaluation.metrics, evaluation.outcome));
+  }
+  std::cout << eval::FormatMetricsTable(evaluation.metrics, evaluation.outcome);
+  std::cout << "run folder: " << dir.string() << " (report: " << (dir / "report.html").string()
+            << ")\n";
+  return evaluation.outcome.ok && !evaluation.outcome.failed ? ExitCode::kSuccess
+                                                             : ExitCode::kExpectedFailure;
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app, CommandStatus& status) {
+  auto flags = std::make_shared<RunFlags>();
+  CLI::App* command = app.add_subcommand(
+      "run", "Plan a scenario, simulate the plan, evaluate the run and write report.html");
+  command->add_option("scenario", flags->scenario, "Scenario file; default: a built-in world");
+  command->add_option("--world", flags->world, "Built-in world when no scenario is given")
+      ->default_str(kDefaultWorld);
+  command->add_option("-o,--output", flags->output, "Run folder")->capture_default_str();
+  command->add_option("--winch", flags->winch, "Winch mode: rtta|ptr (default from the scenario)");
+  command->add_option("--backend", flags->backend, "Tether physics: ode|exact");
+  command->callback([flags, &status] { status.code = RunAll(*flags); });
+}
+
+}  // namespace marsupial::cli
