@@ -148,6 +148,14 @@ TEST(CatenaryAutodiff, SmallAndLargeSinhcRootsHaveFullPrecision) {
   }
 }
 
+TEST(CatenaryAutodiff, FourNewtonStepsReachTheRoot) {
+  for (int k = 0; k <= 2800; ++k) {
+    const double r_minus_1 = std::pow(10.0, -16.0 + 0.01 * k);
+    const double root = SolveSinhc(r_minus_1, 40);
+    ASSERT_NEAR(SolveSinhc(r_minus_1, 4), root, 1e-13 * root) << r_minus_1;
+  }
+}
+
 // Derivative by central differences of a double function.
 template <typename F>
 double CentralDifference(const F& f, double x, double step) {

@@ -61,7 +61,7 @@ T SinhcStart(const T& r_minus_1) {
 /// The root alpha > 0 of sinh(alpha)/alpha = 1 + r_minus_1 by a fixed number of Newton steps on
 /// ln(sinh alpha / alpha) = ln r (convex in alpha, so the iteration cannot diverge).
 template <typename T>
-T SolveSinhc(const T& r_minus_1, int iterations = 7) {
+T SolveSinhc(const T& r_minus_1, int iterations = 6) {
   using std::log1p;
   const T log_r = log1p(r_minus_1);
   T alpha = SinhcStart(r_minus_1);
@@ -97,7 +97,7 @@ T AtanhRatio(const T& v, const T& L) {
 /// The catenary parameter a [m] of a tether of length L over horizontal span h and rise v,
 /// valid for L > sqrt(h^2 + v^2) and h > 0.
 template <typename T>
-T CatenaryParameter(const T& h, const T& v, const T& L, int iterations = 7) {
+T CatenaryParameter(const T& h, const T& v, const T& L, int iterations = 6) {
   using std::sqrt;
   const T d = sqrt(h * h + v * v);
   return h / (2.0 * SolveSinhc(SinhcRatioMinusOne(h, v, d, L), iterations));
@@ -109,7 +109,7 @@ T CatenaryParameter(const T& h, const T& v, const T& L, int iterations = 7) {
 /// straight strands meeting at its lowest point. Ground contact is not modelled here.
 template <typename T>
 Eigen::Matrix<T, 2, 1> PlanarPointAtFraction(
-    const T& h, const T& v, const T& L, double fraction, int iterations = 7) {
+    const T& h, const T& v, const T& L, double fraction, int iterations = 6) {
   using std::sinh;
   using std::sqrt;
   const T d = sqrt(h * h + v * v);
@@ -144,7 +144,7 @@ Eigen::Matrix<T, 3, 1> CatenaryPointAtFraction(const Eigen::Matrix<T, 3, 1>& p_W
                                                const Eigen::Matrix<T, 3, 1>& p_WA,
                                                const T& L,
                                                double fraction,
-                                               int iterations = 7) {
+                                               int iterations = 6) {
   using std::sqrt;
   const T dx = p_WA.x() - p_WO.x();
   const T dy = p_WA.y() - p_WO.y();
