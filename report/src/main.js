@@ -240,7 +240,7 @@ function buildViews(data, root, timeListeners) {
   view.appendChild(renderer3d.domElement);
   const camera3d = new THREE.PerspectiveCamera(50, width3d / height3d, 0.05, radius * 50);
   camera3d.up.set(0, 0, 1);
-  camera3d.position.set(center.x - radius * 1.4, center.y - radius * 1.8, center.z + radius * 1.2);
+  camera3d.position.set(center.x - radius * 0.9, center.y - radius * 1.2, center.z + radius * 0.8);
   const controls = new OrbitControls(camera3d, renderer3d.domElement);
   controls.target.copy(center);
   controls.update();
