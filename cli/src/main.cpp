@@ -29,6 +29,9 @@ int main(int argc, char** argv) {
   marsupial::cli::CommandStatus status;
   marsupial::cli::AddCatenaryCommand(app, status);
   marsupial::cli::AddSimulateCommand(app, status);
+  marsupial::cli::AddPlanCommand(app, status);
+  marsupial::cli::AddPlanCampaignCommand(app, status);
+  marsupial::cli::AddVerifyCommand(app, status);
   marsupial::cli::AddRunCommand(app, status);
   marsupial::cli::AddEvaluateCommand(app, status);
 

@@ -14,8 +14,8 @@
 namespace marsupial::planner {
 namespace {
 
-// Distances beyond this do not matter for any rule [m].
-constexpr double kSearchCap = 3.0;
+// Clearances are searched this far [m]: larger ones are reported as this value.
+constexpr double kSearchCap = 0.8;
 
 // Tracks one rule's runs of violating states.
 class RunTracker {

@@ -9,3 +9,5 @@ find_package(Ceres REQUIRED)
 marsupial_test(planner_cost_functors_test SOURCES cost_functors_test.cpp
                DEPS marsupial::planner Ceres::ceres LABEL unit)
 target_include_directories(planner_cost_functors_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
+
+marsupial_test(planner_plan_test SOURCES plan_test.cpp DEPS marsupial::planner LABEL unit)

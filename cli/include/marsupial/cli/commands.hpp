@@ -13,6 +13,15 @@ void AddCatenaryCommand(CLI::App& app, CommandStatus& status);
 /// `marsupial simulate`: a mission in the physics simulator, written to a run folder.
 void AddSimulateCommand(CLI::App& app, CommandStatus& status);
 
+/// `marsupial plan`: a tethered UGV + UAV plan for a scenario (plan.yaml, plan.json).
+void AddPlanCommand(CLI::App& app, CommandStatus& status);
+
+/// `marsupial plan-campaign`: every reference query and built-in world, a table per map.
+void AddPlanCampaignCommand(CLI::App& app, CommandStatus& status);
+
+/// `marsupial verify`: a mission checked against the exact occupied voxels.
+void AddVerifyCommand(CLI::App& app, CommandStatus& status);
+
 /// `marsupial run`: plan, simulate, evaluate and report a scenario in one run folder.
 void AddRunCommand(CLI::App& app, CommandStatus& status);
 

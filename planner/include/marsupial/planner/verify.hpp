@@ -31,8 +31,8 @@ struct VerifyOptions {
   double ugv_ground_gap = 0.1;  ///< The body box starts this far above the pose point [m].
   Eigen::Vector3d p_GO = Eigen::Vector3d(0.0, 0.0, 1.25);  ///< Outlet in the UGV frame [m].
   double weight_per_length = 0.654;                        ///< [N/m].
-  double step = 0.05;            ///< States interpolated at most this far apart [m], > 0.
-  double tether_spacing = 0.05;  ///< Catenary polyline points at most this far apart [m], > 0.
+  double step = 0.05;           ///< States interpolated at most this far apart [m], > 0.
+  double tether_spacing = 0.1;  ///< Catenary polyline points at most this far apart [m], > 0.
   /// A tether may rest on the ground at the UGV's height (the ground is no obstacle).
   bool ground_contact = true;
 };

@@ -1,0 +1,361 @@
+// `marsupial plan` (one scenario) and `marsupial plan-campaign` (every reference query).
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "marsupial/cli/command.hpp"
+#include "marsupial/cli/commands.hpp"
+#include "marsupial/maps/builtin_worlds.hpp"
+#include "marsupial/maps/world.hpp"
+#include "marsupial/mission/atomic_file.hpp"
+#include "marsupial/mission/input_error.hpp"
+#include "marsupial/mission/mission_io.hpp"
+#include "marsupial/mission/reference_queries.hpp"
+#include "marsupial/mission/scenario_io.hpp"
+#include "marsupial/planner/plan.hpp"
+
+namespace marsupial::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+maps::Box ToBox(const Box3& box) { return {box.min, box.max}; }
+
+// The scenario's world: a built-in scene, a map file with its companions, or flat ground.
+maps::World LoadScenarioWorld(const Scenario& scenario) {
+  maps::WorldOptions options;
+  options.map.unknown = scenario.map.unknown_space == UnknownSpace::kOccupied
+                            ? maps::UnknownSpace::kOccupied
+                            : maps::UnknownSpace::kFree;
+  const maps::Box workspace = ToBox(scenario.workspace);
+  if (scenario.map.path.empty()) return maps::MakeFlatWorld(workspace, 0.05, options);
+  std::filesystem::path path = scenario.map.path;
+  if (scenario.map.IsBuiltin()) {
+    path =
+        maps::MakeBuiltinWorld(scenario.map.BuiltinName(), maps::DefaultBuiltinWorldDir()).map_path;
+  }
+  if (scenario.map.obstacles_path.empty() && scenario.map.traversability_path.empty()) {
+    return maps::LoadWorld(path, workspace, options);
+  }
+  std::optional<maps::OccupancyMap> obstacles;
+  std::optional<maps::OccupancyMap> traversability;
+  if (!scenario.map.obstacles_path.empty()) {
+    obstacles = maps::OccupancyMap::Load(scenario.map.obstacles_path, options.map);
+  }
+  if (!scenario.map.traversability_path.empty()) {
+    traversability = maps::OccupancyMap::Load(scenario.map.traversability_path, options.map);
+  }
+  return maps::MakeWorld(maps::OccupancyMap::Load(path, options.map),
+                         std::move(obstacles),
+                         std::move(traversability),
+                         workspace,
+                         options);
+}
+
+Mission ToMission(const planner::PlanResult& result) {
+  Mission mission;
+  for (const planner::PlannedWaypoint& w : result.waypoints) {
+    mission.waypoints.push_back({.p_WG = w.p_WG,
+                                 .yaw_WG = w.yaw_WG,
+                                 .p_WA = w.p_WA,
+                                 .tether_length = w.tether_length,
+                                 .time_s = w.time_s});
+  }
+  return mission;
+}
+
+nlohmann::json FiguresJson(const planner::PathFigures& f) {
+  return {{"ugv_path_length_m", f.ugv_length},
+          {"uav_path_length_m", f.uav_length},
+          {"duration_s", f.duration_s},
+          {"turning_angle_rad", f.turning_angle},
+          {"tether_length_min_m", f.min_tether_length},
+          {"tether_length_max_m", f.max_tether_length},
+          {"min_clearance_uav_m", f.clearance.uav},
+          {"min_clearance_ugv_m", f.clearance.ugv},
+          {"min_clearance_tether_m", f.clearance.tether},
+          {"violations", f.violations}};
+}
+
+nlohmann::json PlanJson(const Scenario& scenario,
+                        const planner::PlanResult& r,
+                        double world_build_s) {
+  const bool solved = r.status == planner::PlanStatus::kSolved;
+  nlohmann::json j = {
+      {"status", planner::ToString(r.status)},
+      {"reason", r.reason},
+      {"planner", std::string(EnumName(scenario.planner.planner))},
+      {"seed", scenario.seed},
+      {"time_to_first_solution_s", r.time_to_first_solution_s},
+      {"planning_time_s", r.planning_time_s},
+      {"optimization_time_s", r.optimization_time_s},
+      {"world_build_time_s", world_build_s},
+      {"iterations", r.iterations},
+      {"waypoints", r.waypoints.size()},
+      {"unknown_fraction", r.unknown_fraction},
+      {"optimized", r.optimized},
+      {"optimized_kept", r.optimized_kept},
+      {"optimization_note", r.optimization_note},
+  };
+  if (solved || r.status == planner::PlanStatus::kVerificationFailed) {
+    j["before_optimization"] = FiguresJson(r.before);
+    j["after_optimization"] = FiguresJson(r.after);
+    const planner::PathFigures& out = r.optimized_kept ? r.after : r.before;
+    j["ugv_path_length_m"] = out.ugv_length;
+    j["uav_path_length_m"] = out.uav_length;
+    j["tether_length_range_m"] = {out.min_tether_length, out.max_tether_length};
+  }
+  return j;
+}
+
+struct PlanFlags {
+  std::string scenario;
+  std::string output = ".";
+  std::string planner;
+  std::string time_limit;
+  std::string seed;
+};
+
+ExitCode RunPlan(const PlanFlags& flags) {
+  Scenario scenario = LoadScenario(flags.scenario);
+  if (!flags.planner.empty()) {
+    const std::optional<PlannerKind> kind = EnumFromName<PlannerKind>(flags.planner);
+    if (!kind) throw InputError("--planner", flags.planner, EnumRule<PlannerKind>());
+    scenario.planner.planner = *kind;
+  }
+  if (!flags.time_limit.empty()) {
+    scenario.planner.time_limit_s = ParseFinite("--time-limit", flags.time_limit);
+  }
+  if (!flags.seed.empty()) {
+    const double seed = ParseFinite("--seed", flags.seed);
+    if (seed < 0 || seed != static_cast<double>(static_cast<std::uint64_t>(seed))) {
+      throw InputError("--seed", flags.seed, "must be a non-negative integer");
+    }
+    scenario.seed = static_cast<std::uint64_t>(seed);
+  }
+  scenario.Validate();
+
+  const auto t_world = Clock::now();
+  const maps::World world = LoadScenarioWorld(scenario);
+  const double world_build_s = Seconds(t_world);
+  const planner::PlanResult result = planner::Plan(scenario, world);
+
+  const std::filesystem::path dir = flags.output;
+  std::filesystem::create_directories(dir);
+  if (result.status == planner::PlanStatus::kSolved)
+    SaveMission(dir / "plan.yaml", ToMission(result));
+  WriteFileAtomically(dir / "plan.json", PlanJson(scenario, result, world_build_s).dump(2) + "\n");
+
+  std::cout << planner::ToString(result.status) << ": " << result.reason << "\n";
+  if (result.status == planner::PlanStatus::kSolved) {
+    const planner::PathFigures& out = result.optimized_kept ? result.after : result.before;
+    std::cout << fmt::format(
+        "{} waypoints, UGV {:.2f} m, UAV {:.2f} m, {:.1f} s; first solution {:.3f} s, planning "
+        "{:.3f} s, optimisation {:.3f} s, world {:.3f} s\n{}\n",
+        result.waypoints.size(),
+        out.ugv_length,
+        out.uav_length,
+        out.duration_s,
+        result.time_to_first_solution_s,
+        result.planning_time_s,
+        result.optimization_time_s,
+        world_build_s,
+        result.optimization_note);
+    return ExitCode::kSuccess;
+  }
+  return ExitCode::kExpectedFailure;
+}
+
+// One row of the campaign table.
+struct QueryOutcome {
+  std::string map;
+  std::string query;
+  planner::PlanResult result;
+};
+
+double Median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+struct CampaignFlags {
+  std::string data;
+  std::string time_limit = "10";
+  std::string only;
+  std::string output;
+};
+
+ExitCode RunCampaign(const CampaignFlags& flags) {
+  const std::filesystem::path data = flags.data;
+  const double time_limit = ParseFinite("--time-limit", flags.time_limit);
+  struct MapQueries {
+    std::string name;
+    Scenario base;
+    std::vector<std::pair<std::string, Scenario>> queries;
+  };
+  std::vector<MapQueries> maps_to_run;
+  const std::vector<std::string> stages = {
+      "stage_1", "stage_2", "stage_3", "stage_4", "stage_5", "stage_6", "stage_7", "teatro_wall"};
+  for (const std::string& stage : stages) {
+    if (!flags.only.empty() && flags.only != stage) continue;
+    const std::filesystem::path scenarios = data / "scenarios";
+    const std::string map_name = stage == "teatro_wall" ? "teatro" : stage;
+    MapQueries m;
+    m.name = stage;
+    m.base.map.path = (data / "maps" / (map_name + ".bt")).string();
+    m.base.workspace = LoadReferenceWorkspace(scenarios / (stage + "_workspace.yaml"));
+    m.base.planner.time_limit_s = time_limit;
+    const auto starts_path = scenarios / (stage + "_starts.yaml");
+    const auto goals_path = scenarios / (stage + "_goals.yaml");
+    for (const std::string& start_key : ListReferenceKeys(starts_path)) {
+      for (const std::string& goal_key : ListReferenceKeys(goals_path)) {
+        Scenario s = m.base;
+        s.start = LoadReferenceStart(starts_path, start_key);
+        s.goal = LoadReferenceGoal(goals_path, goal_key);
+        m.queries.emplace_back(start_key + " -> " + goal_key, s);
+      }
+    }
+    maps_to_run.push_back(std::move(m));
+  }
+  for (const std::string& name : maps::BuiltinWorldNames()) {
+    if (!flags.only.empty() && flags.only != name) continue;
+    const maps::BuiltinWorld world = maps::MakeBuiltinWorld(name, maps::DefaultBuiltinWorldDir());
+    MapQueries m;
+    m.name = name;
+    m.base.map.path = "builtin:" + name;
+    m.base.workspace = {world.workspace.min, world.workspace.max};
+    m.base.planner.time_limit_s = time_limit;
+    Scenario s = m.base;
+    s.start.p_WG_xy = world.ugv_start.head<2>();
+    s.start.yaw_WG = world.ugv_start_yaw;
+    s.goal.p_WA = world.uav_goal;
+    m.queries.emplace_back("builtin start -> goal", s);
+    maps_to_run.push_back(std::move(m));
+  }
+
+  nlohmann::json all = nlohmann::json::array();
+  std::cout << fmt::format("{:<12} {:>5} {:>6} {:>7} {:>9} {:>9} {:>6} {:>8} {:>8} {:>8} {:>4}\n",
+                           "map",
+                           "query",
+                           "solved",
+                           "refused",
+                           "first_s",
+                           "total_s",
+                           "kept%",
+                           "dur_gain",
+                           "turn_gain",
+                           "clr_gain",
+                           "viol");
+  for (MapQueries& m : maps_to_run) {
+    m.base.Validate();
+    const auto t_world = Clock::now();
+    const maps::World world = LoadScenarioWorld(m.base);
+    const double world_s = Seconds(t_world);
+    std::vector<double> first;
+    std::vector<double> total;
+    std::vector<double> duration_gain;
+    std::vector<double> turning_gain;
+    std::vector<double> clearance_gain;
+    int solved = 0;
+    int refused = 0;
+    int kept = 0;
+    std::size_t violations = 0;
+    std::vector<std::string> refusals;
+    for (auto& [query, scenario] : m.queries) {
+      if (StopRequested()) break;
+      const planner::PlanResult r = planner::Plan(scenario, world);
+      nlohmann::json row = PlanJson(scenario, r, world_s);
+      row["map"] = m.name;
+      row["query"] = query;
+      all.push_back(row);
+      if (r.status == planner::PlanStatus::kSolved) {
+        ++solved;
+        first.push_back(r.time_to_first_solution_s);
+        total.push_back(r.planning_time_s + r.optimization_time_s);
+        if (r.optimized_kept) ++kept;
+        const planner::PathFigures& out = r.optimized_kept ? r.after : r.before;
+        violations += out.violations;
+        if (r.before.duration_s > 0) {
+          duration_gain.push_back(1.0 - out.duration_s / r.before.duration_s);
+        }
+        if (r.before.turning_angle > 0) {
+          turning_gain.push_back(1.0 - out.turning_angle / r.before.turning_angle);
+        }
+        const double c_in =
+            std::min({r.before.clearance.uav, r.before.clearance.ugv, r.before.clearance.tether});
+        const double c_out = std::min({out.clearance.uav, out.clearance.ugv, out.clearance.tether});
+        clearance_gain.push_back(c_out - c_in);
+      } else if (r.status != planner::PlanStatus::kNoSolution &&
+                 r.status != planner::PlanStatus::kVerificationFailed) {
+        ++refused;
+        refusals.push_back(query + ": " + planner::ToString(r.status) + ": " + r.reason);
+      } else {
+        refusals.push_back(query + ": FAILED " + planner::ToString(r.status) + ": " + r.reason);
+      }
+    }
+    std::cout << fmt::format(
+        "{:<12} {:>5} {:>6} {:>7} {:>9.3f} {:>9.3f} {:>6.0f} {:>8.3f} {:>8.3f} {:>8.3f} {:>4}  "
+        "(world {:.1f} s)\n",
+        m.name,
+        m.queries.size(),
+        solved,
+        refused,
+        Median(first),
+        Median(total),
+        solved > 0 ? 100.0 * kept / solved : 0.0,
+        Median(duration_gain),
+        Median(turning_gain),
+        Median(clearance_gain),
+        violations,
+        world_s);
+    for (const std::string& line : refusals) std::cout << "    " << line << "\n";
+    std::cout.flush();
+  }
+  if (!flags.output.empty()) WriteFileAtomically(flags.output, all.dump(1) + "\n");
+  return ExitCode::kSuccess;
+}
+
+}  // namespace
+
+void AddPlanCommand(CLI::App& app, CommandStatus& status) {
+  auto flags = std::make_shared<PlanFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "plan", "plan a tethered UGV + UAV path for a scenario; writes plan.yaml and plan.json");
+  cmd->add_option("scenario", flags->scenario, "scenario YAML")->required();
+  cmd->add_option("-o,--output", flags->output, "output folder (default .)");
+  cmd->add_option(
+      "--planner", flags->planner, "rrtstar|rrtconnect|prmstar|bitstar|informedrrtstar");
+  cmd->add_option("--time-limit", flags->time_limit, "planning time limit [s]");
+  cmd->add_option("--seed", flags->seed, "seed of every random choice");
+  cmd->callback([flags, &status] { status.code = RunPlan(*flags); });
+}
+
+void AddPlanCampaignCommand(CLI::App& app, CommandStatus& status) {
+  auto flags = std::make_shared<CampaignFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "plan-campaign",
+      "plan every start x goal pair of the reference scenarios and the built-in worlds; prints a "
+      "table per map");
+  cmd->add_option("data", flags->data, "shared data folder (maps/, scenarios/)")->required();
+  cmd->add_option("--time-limit", flags->time_limit, "time limit per query [s] (default 10)");
+  cmd->add_option("--only", flags->only, "run one map (stage_1 ... teatro_wall, or a built-in)");
+  cmd->add_option("--json", flags->output, "write every query's plan.json fields to this file");
+  cmd->callback([flags, &status] { status.code = RunCampaign(*flags); });
+}
+
+}  // namespace marsupial::cli
