@@ -330,5 +330,323 @@ TEST(ExactChain, WithoutStiffnessSettlesOntoTheContinuousCatenary) {
               100.0 * worst_nearest);
 }
 
+// The same chain built of ODE bodies: capsule masses, ball joints, angular motors whose CFM is
+// 1 / damping (implicit damping), explicit spring torques, stepped by dWorldStep.
+class OdeChain {
+ public:
+  OdeChain(const ExactChain& chain, const Vector3d& p_a, const Vector3d& p_b) : chain_(chain) {
+    dInitODE2(0);
+    world_ = dWorldCreate();
+    const Vector3d g = chain.params().gravity;
+    dWorldSetGravity(world_, g.x(), g.y(), g.z());
+    dWorldSetCFM(world_, 0.0);
+    const int n = chain.size();
+    for (int i = 0; i < n; ++i) {
+      dBodyID body = dBodyCreate(world_);
+      dMass mass;
+      dMassSetCapsuleTotal(&mass, chain.mass(i), 3, chain.params().radius, chain.element_length(i));
+      dBodySetMass(body, &mass);
+      const Vector3d c = chain.center(i);
+      dBodySetPosition(body, c.x(), c.y(), c.z());
+      const Eigen::Quaterniond& q = chain.orientation(i);
+      const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
+      dBodySetQuaternion(body, dq);
+      dBodySetGyroscopicMode(body, 0);
+      bodies_.push_back(body);
+    }
+    for (int j = 0; j <= n; ++j) {
+      dJointID ball = dJointCreateBall(world_, nullptr);
+      dJointAttach(ball, j > 0 ? bodies_[j - 1] : nullptr, j < n ? bodies_[j] : nullptr);
+      const Vector3d p = j == 0 ? p_a : (j == n ? p_b : chain.JointPosition(j));
+      dJointSetBallAnchor(ball, p.x(), p.y(), p.z());
+    }
+    const double c = chain.params().joint_damping;
+    for (int j = 1; j < n && c > 0.0; ++j) {
+      dJointID motor = dJointCreateAMotor(world_, nullptr);
+      dJointAttach(motor, bodies_[j - 1], bodies_[j]);
+      dJointSetAMotorMode(motor, dAMotorUser);
+      dJointSetAMotorNumAxes(motor, 3);
+      dJointSetAMotorAxis(motor, 0, 0, 1, 0, 0);
+      dJointSetAMotorAxis(motor, 1, 0, 0, 1, 0);
+      dJointSetAMotorAxis(motor, 2, 0, 0, 0, 1);
+      for (int param : {dParamFMax, dParamFMax2, dParamFMax3}) {
+        dJointSetAMotorParam(motor, param, dInfinity);
+      }
+      for (int param : {dParamCFM, dParamCFM2, dParamCFM3}) {
+        dJointSetAMotorParam(motor, param, 1.0 / c);
+      }
+    }
+  }
+  ~OdeChain() {
+    dWorldDestroy(world_);
+    dCloseODE();
+  }
+  OdeChain(const OdeChain&) = delete;
+  OdeChain& operator=(const OdeChain&) = delete;
+
+  void SetVelocity(int i, const Vector3d& v, const Vector3d& w) {
+    dBodySetLinearVel(bodies_[i], v.x(), v.y(), v.z());
+    dBodySetAngularVel(bodies_[i], w.x(), w.y(), w.z());
+  }
+  Vector3d Axis(int i) const {
+    const dReal* r = dBodyGetRotation(bodies_[i]);
+    return {r[2], r[6], r[10]};
+  }
+  void Step(double h) {
+    const double k = chain_.params().joint_stiffness;
+    for (int j = 1; j < static_cast<int>(bodies_.size()); ++j) {
+      const Vector3d a0 = Axis(j - 1);
+      const Vector3d a1 = Axis(j);
+      const Vector3d normal = a0.cross(a1);
+      const double s = normal.norm();
+      if (s > 1e-300 && k > 0.0) {
+        const Vector3d tau = (k * std::atan2(s, a0.dot(a1)) / s) * normal;
+        dBodyAddTorque(bodies_[j - 1], tau.x(), tau.y(), tau.z());
+        dBodyAddTorque(bodies_[j], -tau.x(), -tau.y(), -tau.z());
+      }
+    }
+    dWorldStep(world_, h);
+  }
+  Vector3d Joint(int j) const {
+    const int n = static_cast<int>(bodies_.size());
+    dVector3 p;
+    if (j < n) {
+      dBodyGetRelPointPos(bodies_[j], 0, 0, -0.5 * chain_.element_length(j), p);
+    } else {
+      dBodyGetRelPointPos(bodies_[n - 1], 0, 0, 0.5 * chain_.element_length(n - 1), p);
+    }
+    return {p[0], p[1], p[2]};
+  }
+
+ private:
+  const ExactChain& chain_;
+  dWorldID world_ = nullptr;
+  std::vector<dBodyID> bodies_;
+};
+
+// Swings the chain about the line through its ends: a rigid rotation the joints allow.
+void Kick(ExactChain& chain, OdeChain* ode, const Vector3d& p_a, const Vector3d& p_b, double rate) {
+  const Vector3d w = rate * (p_b - p_a).normalized();
+  for (int i = 0; i < chain.size(); ++i) {
+    const Vector3d v = w.cross(chain.center(i) - p_a);
+    chain.SetVelocity(i, v, w);
+    if (ode) ode->SetVelocity(i, v, w);
+  }
+}
+
+// Largest joint distance between ExactChain and ODE over `seconds` after a sideways kick.
+double DistanceToOde(const ExactChainParams& params, double h, double seconds, double* worst_gap) {
+  const int n = 30;
+  const double element = 0.15;
+  const Vector3d p_a = Vector3d::Zero();
+  const Vector3d p_b(n * element / 1.2, 0.0, 0.0);
+  const DiscreteEquilibrium eq =
+      SolveDiscrete(p_a, p_b, n, element, params.linear_density, 0.01, -params.gravity.z());
+  EXPECT_TRUE(eq.converged);
+  ExactChain chain(params, eq.joints);
+  OdeChain ode(chain, p_a, p_b);
+  Kick(chain, &ode, p_a, p_b, 1.0);
+  double worst = 0.0;
+  *worst_gap = 0.0;
+  const int steps = static_cast<int>(std::lround(seconds / h));
+  for (int step = 0; step < steps; ++step) {
+    const ChainStepResult r = chain.Step(h, Held(p_a), Held(p_b));
+    EXPECT_EQ(r.status, ChainStepStatus::kOk);
+    EXPECT_EQ(r.substeps, 1);
+    ode.Step(h);
+    *worst_gap = std::max(*worst_gap, r.max_gap);
+    for (int j = 0; j <= n; ++j) {
+      worst = std::max(worst, (chain.JointPosition(j) - ode.Joint(j)).norm());
+    }
+  }
+  return worst;
+}
+
+TEST(ExactChain, SolvesTheSameEquationsAsOdeWorldStep) {
+  // With ODE's own stabilisation (ERP 0.2) the two step the same discrete equations.
+  ExactChainParams params;
+  params.stabilisation = JointStabilisation::kBaumgarte;
+  double gap = 0.0;
+  const double distance = DistanceToOde(params, 0.001, 3.0, &gap);
+  std::printf("Baumgarte: largest joint distance to dWorldStep over 3 s %.2e m, gap %.2e m\n",
+              distance,
+              gap);
+  EXPECT_LT(distance, 1e-9);
+}
+
+TEST(ExactChain, ProjectedChainAgreesWithOdeWorldStepAfterASidewaysKick) {
+  double gap = 0.0;
+  const double distance = DistanceToOde(ExactChainParams{}, 0.0005, 3.0, &gap);
+  std::printf("projection: largest joint distance to dWorldStep over 3 s %.2e m, gap %.2e m\n",
+              distance,
+              gap);
+  EXPECT_LT(distance, 1e-4);
+  EXPECT_LT(gap, 1e-12);
+}
+
+TEST(ExactChain, GainsNoEnergyWithoutDamping) {
+  const int n = 40;
+  const double element = 0.15;
+  const Vector3d p_a = Vector3d::Zero();
+  const Vector3d p_b(n * element / 1.2, 0.0, 1.0);
+  ExactChainParams params;
+  params.joint_damping = 0.0;
+  const DiscreteEquilibrium eq =
+      SolveDiscrete(p_a, p_b, n, element, params.linear_density, 0.01, -params.gravity.z());
+  ASSERT_TRUE(eq.converged);
+  ExactChain chain(params, eq.joints);
+  const double rest = chain.PotentialEnergy();
+  Kick(chain, nullptr, p_a, p_b, 1.0);
+  const double given = chain.KineticEnergy();
+  // Energy at the positions of each step, with the velocity there the mean of the velocities
+  // that arrive and leave (the step's velocities live between its positions).
+  std::vector<Vector3d> v_before(n), w_before(n);
+  for (int i = 0; i < n; ++i) {
+    v_before[i] = chain.velocity(i);
+    w_before[i] = chain.angular_velocity(i);
+  }
+  const double dt = 0.01;
+  double gain = -1e300;
+  int substeps = 0;
+  for (double t = 0.0; t < 10.0; t += dt) {
+    const double potential = chain.PotentialEnergy();
+    const ChainStepResult r = chain.Step(dt, Held(p_a), Held(p_b));
+    ASSERT_EQ(r.status, ChainStepStatus::kOk);
+    substeps = r.substeps;
+    double kinetic = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const Vector3d v = 0.5 * (v_before[i] + chain.velocity(i));
+      const Vector3d w = 0.5 * (w_before[i] + chain.angular_velocity(i));
+      const Vector3d a = chain.axis(i);
+      kinetic += 0.5 * chain.mass(i) * v.squaredNorm() +
+                 0.5 * chain.transverse_inertia(i) * (w - a.dot(w) * a).squaredNorm() +
+                 0.5 * chain.axial_inertia(i) * a.dot(w) * a.dot(w);
+      v_before[i] = chain.velocity(i);
+      w_before[i] = chain.angular_velocity(i);
+    }
+    if (t > 0.0) gain = std::max(gain, kinetic + potential - rest - given);
+  }
+  std::printf("energy given %.4e J, largest gain %.2e of it (%d substeps of 10 ms)\n",
+              given,
+              gain / given,
+              substeps);
+  EXPECT_LT(gain, 1e-3 * given);
+}
+
+TEST(ExactChain, PaysOutAndReelsInWithoutJumps) {
+  const int n = 30;
+  const double element = 0.15;
+  const Vector3d p_a = Vector3d::Zero();
+  const Vector3d p_b(3.0, 0.0, 1.0);
+  const ExactChainParams params;
+  const DiscreteEquilibrium eq =
+      SolveDiscrete(p_a, p_b, n, element, params.linear_density, 0.01, -params.gravity.z());
+  ASSERT_TRUE(eq.converged);
+  ExactChain chain(params, eq.joints);
+  const double start_length = chain.length();
+  const double dt = 0.005;
+  const double rate = 0.3;
+  double expected = start_length;
+  double worst_jump = 0.0;
+  double worst_tension_jump = 0.0;
+  double worst_gap = 0.0;
+  int most_elements = chain.size();
+  std::vector<Vector3d> previous;
+  double previous_tension = 0.0;
+  for (int step = 0; step < 1200; ++step) {
+    // A smooth winch: out for 3 s, back in for 3 s.
+    const double payout = rate * std::sin(kPi * (step + 0.5) * dt / 3.0);
+    const ChainStepResult r = chain.Step(dt, Held(p_a), Held(p_b), payout);
+    ASSERT_EQ(r.status, ChainStepStatus::kOk);
+    expected += payout * dt;
+    worst_gap = std::max(worst_gap, r.max_gap);
+    most_elements = std::max(most_elements, chain.size());
+    // Joints counted from the fixed end B keep their identity through splits and merges.
+    std::vector<Vector3d> joints;
+    for (int k = 0; k < 20; ++k) joints.push_back(chain.JointPosition(chain.size() - k));
+    const double tension = chain.Tension(chain.size());
+    if (step > 0) {
+      for (int k = 0; k < 20; ++k) {
+        worst_jump = std::max(worst_jump, (joints[k] - previous[k]).norm());
+      }
+      const double change = std::abs(tension - previous_tension) / previous_tension;
+      worst_tension_jump = std::max(worst_tension_jump, change);
+    }
+    previous = joints;
+    previous_tension = tension;
+  }
+  std::printf(
+      "length %.6f m (expected %.6f), up to %d elements, largest joint move per step %.2e m, "
+      "largest end tension change per step %.2e, largest gap %.2e m\n",
+      chain.length(),
+      expected,
+      most_elements,
+      worst_jump,
+      worst_tension_jump,
+      worst_gap);
+  EXPECT_GE(most_elements, n + 3);
+  EXPECT_NEAR(chain.length(), expected, 1e-3);
+  EXPECT_LT(worst_gap, 1e-12);
+  EXPECT_LT(worst_jump, 2.0 * rate * dt);
+  EXPECT_LT(worst_tension_jump, 0.005);
+}
+
+// Ground contacts at both ends of every element within `margin` of the plane z = 0.
+std::vector<ChainContact> GroundContacts(const ExactChain& chain, double margin) {
+  std::vector<ChainContact> contacts;
+  const int n = chain.size();
+  for (int i = 0; i < n; ++i) {
+    for (double side : {-0.5, 0.5}) {
+      const double s = side * chain.element_length(i);
+      const double z = (chain.center(i) + s * chain.axis(i)).z() - chain.params().radius;
+      if (z < margin) contacts.push_back({n - 1 - i, s, Vector3d::UnitZ(), z});
+    }
+  }
+  return contacts;
+}
+
+TEST(ExactChain, LiesOnTheGroundWithoutSinking) {
+  // 4.9 m of tether in a U between two points 0.5 m up and 4 m apart, its bottom 5 cm above
+  // the ground: it drops, and about 3 m of it comes to rest on the ground.
+  const int n = 40;
+  const Vector3d p_a(0.0, 0.0, 0.5);
+  const Vector3d p_b(4.0, 0.0, 0.5);
+  std::vector<Vector3d> joints;
+  for (int j = 0; j <= n; ++j) {
+    const double s = 4.9 * j / n;
+    if (s < 0.45) {
+      joints.emplace_back(0.0, 0.0, 0.5 - s);
+    } else if (s < 4.45) {
+      joints.emplace_back(s - 0.45, 0.0, 0.05);
+    } else {
+      joints.emplace_back(4.0, 0.0, 0.05 + (s - 4.45));
+    }
+  }
+  ExactChain chain(ExactChainParams{}, joints);
+  double deepest = 0.0;
+  double worst_gap = 0.0;
+  int touching = 0;
+  for (double t = 0.0; t < 4.0; t += 0.005) {
+    const ChainStepResult r =
+        chain.Step(0.005, Held(p_a), Held(p_b), 0.0, GroundContacts(chain, 0.05), 0.5);
+    ASSERT_EQ(r.status, ChainStepStatus::kOk);
+    worst_gap = std::max(worst_gap, r.max_gap);
+    touching = r.contacts;
+    for (int j = 0; j <= n; ++j) {
+      deepest = std::min(deepest, chain.JointPosition(j).z() - chain.params().radius);
+    }
+  }
+  std::printf(
+      "deepest penetration %.2e m, %d contacts at rest, kinetic energy %.2e J, gap %.2e m\n",
+      -deepest,
+      touching,
+      chain.KineticEnergy(),
+      worst_gap);
+  EXPECT_LT(worst_gap, 1e-12);
+  EXPECT_GT(deepest, -0.002);
+  EXPECT_GT(touching, 5);
+  EXPECT_LT(chain.KineticEnergy(), 1e-4);
+}
+
 }  // namespace
 }  // namespace marsupial::sim

@@ -20,7 +20,7 @@ using Eigen::Vector3d;
 constexpr double kPi = 3.14159265358979323846;
 // Projection stops once every joint gap is below this [m].
 constexpr double kGapTolerance = 1e-13;
-constexpr int kMaxProjections = 4;
+constexpr int kMaxProjections = 8;
 
 Matrix3d Skew(const Vector3d& x) {
   Matrix3d s;
@@ -61,6 +61,105 @@ void Require(bool ok, const std::string& field, double value, const std::string&
 
 }  // namespace
 
+// Solves the factored banded system for `rhs` into `sol`.
+void ExactChain::SolveBanded(int blocks,
+                             const std::vector<Vector3d>& rhs,
+                             std::vector<Vector3d>& sol) const {
+  for (int kk = 0; kk < blocks; ++kk) {
+    Vector3d z = rhs[kk];
+    if (kk >= 1) z -= lower_[kk] * sol[kk - 1];
+    if (kk >= 2) z -= band2_[kk] * (dinv_[kk - 2] * sol[kk - 2]);
+    sol[kk] = z;
+  }
+  for (int kk = blocks - 1; kk >= 0; --kk) {
+    Vector3d z = sol[kk];
+    if (kk + 2 < blocks) z -= band2_[kk + 2] * sol[kk + 2];
+    Vector3d x = dinv_[kk] * z;
+    if (kk + 1 < blocks) x -= lower_[kk + 1].transpose() * sol[kk + 1];
+    sol[kk] = x;
+  }
+}
+
+void ExactChain::SolveContacts(double h, double friction) {
+  // Projected iterations on the contact impulses, each followed by an exact re-solve of the
+  // chain with the same factorisation: the joints hold exactly whatever the contacts do.
+  active_contacts_ = 0;
+  const int n = size();
+  const int blocks = 2 * n + 1;
+  contact_impulse_.assign(contacts_.size(), Vector3d::Zero());
+  element_impulse_.assign(n, Vector3d::Zero());
+  std::vector<int>& per_element = contacts_per_element_;
+  per_element.assign(n, 0);
+  int live = 0;
+  for (const ChainContact& contact : contacts_) {
+    const int i = n - 1 - contact.element_from_b;
+    if (i >= 0 && i < n) {
+      ++per_element[i];
+      ++live;
+    }
+  }
+  if (live == 0) return;
+  rhs_base_ = rhs_;
+  auto arm_of = [&](const ChainContact& contact, int i) -> Vector3d {
+    return std::clamp(contact.s, -0.5 * l_[i], 0.5 * l_[i]) * a_axis_[i];
+  };
+  auto point_velocity = [&](const ChainContact& contact, int i) -> Vector3d {
+    const Vector3d v_center = minv_[i] * m_[i] * (v_[i] + h * params_.gravity) +
+                              minv_[i] * (sol_[2 * i] - sol_[2 * i + 2] + element_impulse_[i]);
+    return v_center + sol_[2 * i + 1].cross(arm_of(contact, i));
+  };
+  constexpr int kIterations = 30;
+  for (int iteration = 0; iteration <= kIterations; ++iteration) {
+    bool changed = false;
+    for (std::size_t c = 0; c < contacts_.size(); ++c) {
+      const ChainContact& contact = contacts_[c];
+      const int i = n - 1 - contact.element_from_b;
+      if (i < 0 || i >= n) continue;
+      const Vector3d u = point_velocity(contact, i);
+      // Free mobility of the element at the point, times its number of contacts: an upper
+      // bound on the chain's, so the iterations undershoot and converge.
+      const Vector3d arm = arm_of(contact, i);
+      const double inertia = inertia_t_[i] + h * 2.0 * params_.joint_damping;
+      const double mobility = (minv_[i] + arm.squaredNorm() / inertia) * per_element[i];
+      const Vector3d& normal = contact.n_W;
+      const double gap = contact_gap_[c];
+      const double target = gap >= 0.0 ? -gap / h : -0.2 * gap / h;
+      const Vector3d impulse = contact_impulse_[c];
+      const double lambda_n =
+          std::max(0.0, impulse.dot(normal) - (u.dot(normal) - target) / mobility);
+      Vector3d tangent = impulse - impulse.dot(normal) * normal;
+      tangent -= (u - u.dot(normal) * normal) / mobility;
+      const double limit = friction * lambda_n;
+      const double norm = tangent.norm();
+      if (norm > limit) tangent *= norm > 0.0 ? limit / norm : 0.0;
+      const Vector3d updated = lambda_n * normal + tangent;
+      if ((updated - impulse).norm() > 1e-12 * (1.0 + updated.norm())) changed = true;
+      contact_impulse_[c] = updated;
+    }
+    if (iteration > 0 && !changed) break;
+    // Re-solve the chain with the contact impulses on the right-hand side.
+    rhs_ = rhs_base_;
+    element_impulse_.assign(n, Vector3d::Zero());
+    for (std::size_t c = 0; c < contacts_.size(); ++c) {
+      const int i = n - 1 - contacts_[c].element_from_b;
+      if (i < 0 || i >= n) continue;
+      const Vector3d dv = minv_[i] * contact_impulse_[c];
+      element_impulse_[i] += contact_impulse_[c];
+      rhs_[2 * i] += dv;
+      rhs_[2 * i + 2] -= dv;
+      rhs_[2 * i + 1] += arm_of(contacts_[c], i).cross(contact_impulse_[c]);
+    }
+    SolveBanded(blocks, rhs_, sol_);
+  }
+  // Gaps left for the next solve of this Step.
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    const int i = n - 1 - contacts_[c].element_from_b;
+    if (i < 0 || i >= n) continue;
+    contact_gap_[c] += h * contacts_[c].n_W.dot(point_velocity(contacts_[c], i));
+    if (contact_impulse_[c].squaredNorm() > 0.0) ++active_contacts_;
+  }
+}
+
 void ExactChainParams::Validate() const {
   auto finite = [](double x) { return std::isfinite(x); };
   Require(finite(linear_density) && linear_density > 0, "linear_density", linear_density, "> 0");
@@ -80,7 +179,9 @@ void ExactChainParams::Validate() const {
           "max_element_ratio",
           max_element_ratio,
           "must be >= 1 + min_element_ratio");
+  Require(erp > 0 && erp <= 1, "erp", erp, "must be in (0, 1]");
   Require(step_safety > 0 && step_safety <= 1, "step_safety", step_safety, "must be in (0, 1]");
+  Require(finite(max_step_s) && max_step_s > 0, "max_step_s", max_step_s, "must be > 0");
   Require(gravity.allFinite(), "gravity", gravity.norm(), "must be finite");
 }
 
@@ -126,6 +227,9 @@ ExactChain::ExactChain(const ExactChainParams& params, const std::vector<Vector3
     UpdateInertia(i);
   }
   force_.assign(n + 1, Vector3d::Zero());
+  // Bring the element at end A within its length bounds.
+  while (SplitOrMerge()) {
+  }
   end_a_ = {p_W_joints.front(), Vector3d::Zero(), Vector3d::Zero(), Matrix3d::Zero()};
   end_b_ = {p_W_joints.back(), Vector3d::Zero(), Vector3d::Zero(), Matrix3d::Zero()};
 }
@@ -183,32 +287,39 @@ double ExactChain::PotentialEnergy() const {
 }
 
 double ExactChain::StableStep() const {
-  // Zig-zag mode of a rod under tension T: omega^2 = 12 T / (m l), so h < l sqrt(rho / (3 T)).
+  // An element turning by theta against tension T feels the explicit geometric torque K theta,
+  // K = T l, on its transverse inertia I, with the joint damping C (implicit) on its relative
+  // rotation. Symplectic Euler with implicit damping is stable while h^2 K < 4 I + 2 h C, i.e.
+  // h < (C + sqrt(C^2 + 4 K I)) / K; without damping that is 2 sqrt(I / K), the zig-zag limit
+  // h < l sqrt(rho / (3 T)) of a rod chain (omega^2 = 12 T / (m l)).
   double max_force = 0.0;
+  double total_mass = 0.0;
   for (const Vector3d& f : force_) {
     max_force = std::max(max_force, f.norm());
   }
-  double total_mass = 0.0;
   for (double m : m_) {
     total_mass += m;
   }
   const double fallback = std::max(total_mass * params_.gravity.norm(), 1e-6);
+  const double c = size() > 1 ? params_.joint_damping : 0.0;
   double limit = std::numeric_limits<double>::infinity();
   for (int i = 0; i < size(); ++i) {
     double t = std::max(force_[i].norm(), force_[i + 1].norm());
     if (max_force <= 0.0) {
       t = fallback;
     }
-    t = std::max(t, 1e-9);
-    limit = std::min(limit, std::sqrt(m_[i] * l_[i] / (3.0 * t)));
+    const double k = std::max(t, 1e-9) * l_[i];
+    limit = std::min(limit, (c + std::sqrt(c * c + 4.0 * k * inertia_t_[i])) / k);
   }
-  return params_.step_safety * limit;
+  return std::min(params_.step_safety * limit, params_.max_step_s);
 }
 
 ChainStepResult ExactChain::Step(double dt,
                                  const ChainEnd& a,
                                  const ChainEnd& b,
-                                 double payout_rate) {
+                                 double payout_rate,
+                                 const std::vector<ChainContact>& contacts,
+                                 double friction) {
   assert(dt > 0.0 && std::isfinite(dt));
   end_a_ = {a.p_W, a.v_W, a.a_W, a.mobility};
   end_b_ = {b.p_W, b.v_W, b.a_W, b.mobility};
@@ -218,11 +329,17 @@ ChainStepResult ExactChain::Step(double dt,
   result.step_s = dt / result.substeps;
   Vector3d impulse_a = Vector3d::Zero();
   Vector3d impulse_b = Vector3d::Zero();
+  contacts_ = contacts;
+  contact_gap_.resize(contacts_.size());
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    contact_gap_[c] = contacts_[c].distance;
+  }
   for (int s = 0; s < result.substeps; ++s) {
-    SubStep(result.step_s, payout_rate);
+    SubStep(result.step_s, payout_rate, friction);
     impulse_a -= result.step_s * force_.front();
     impulse_b += result.step_s * force_.back();
   }
+  result.contacts = active_contacts_;
   result.f_W_a = impulse_a / dt;
   result.f_W_b = impulse_b / dt;
   ComputeGaps();
@@ -231,7 +348,7 @@ ChainStepResult ExactChain::Step(double dt,
     result.max_gap = std::max(result.max_gap, gap_[j].norm());
     finite = finite && gap_[j].allFinite();
   }
-  if (!finite || result.max_gap > 0.01 * params_.element_length) {
+  if (!finite || result.max_gap > 0.05 * params_.element_length) {
     result.status = ChainStepStatus::kDiverged;
   }
   return result;
@@ -252,7 +369,7 @@ void ExactChain::ComputeGaps() {
   }
 }
 
-void ExactChain::SubStep(double h, double payout_rate) {
+void ExactChain::SubStep(double h, double payout_rate, double friction) {
   const int n = size();
   const int blocks = 2 * n + 1;
   const double c = params_.joint_damping;
@@ -299,7 +416,11 @@ void ExactChain::SubStep(double h, double payout_rate) {
     band2_[kk] = j > 0 ? minv_[j - 1] : 0.0;
     const Vector3d v_after = j < n ? free_velocity(j) : Vector3d(end_b_.v + h * end_b_.a);
     const Vector3d v_before = j > 0 ? free_velocity(j - 1) : Vector3d(end_a_.v + h * end_a_.a);
-    Vector3d target = -gap_[j] / h;
+    const bool projected = params_.stabilisation == JointStabilisation::kProjection;
+    // Projection closes inner gaps; the end gaps (anchors moved by their bodies) and, under
+    // kBaumgarte, all gaps are removed through the velocity.
+    const double erp = projected ? 1.0 : params_.erp;
+    Vector3d target = -erp * gap_[j] / h;
     if (j <= 1) target += rheonomic;  // Element 0 grows about its centre.
     rhs_[kk] = v_after - v_before - target;
   }
@@ -330,23 +451,13 @@ void ExactChain::SubStep(double h, double payout_rate) {
     if (kk >= 2) d -= (band2_[kk] * band2_[kk]) * dinv_[kk - 2];
     dinv_[kk] = d.inverse();
   }
-  for (int kk = 0; kk < blocks; ++kk) {
-    Vector3d z = rhs_[kk];
-    if (kk >= 1) z -= lower_[kk] * sol_[kk - 1];
-    if (kk >= 2) z -= band2_[kk] * (dinv_[kk - 2] * sol_[kk - 2]);
-    sol_[kk] = z;
-  }
-  for (int kk = blocks - 1; kk >= 0; --kk) {
-    Vector3d z = sol_[kk];
-    if (kk + 2 < blocks) z -= band2_[kk + 2] * sol_[kk + 2];
-    Vector3d x = dinv_[kk] * z;
-    if (kk + 1 < blocks) x -= lower_[kk + 1].transpose() * sol_[kk + 1];
-    sol_[kk] = x;
-  }
+  SolveBanded(blocks, rhs_, sol_);
+  element_impulse_.assign(n, Vector3d::Zero());
+  SolveContacts(h, friction);
 
   // New velocities, then positions.
   for (int i = 0; i < n; ++i) {
-    v_[i] = free_velocity(i) + minv_[i] * (sol_[2 * i] - sol_[2 * i + 2]);
+    v_[i] = free_velocity(i) + minv_[i] * (sol_[2 * i] - sol_[2 * i + 2] + element_impulse_[i]);
     w_[i] = sol_[2 * i + 1];
     c_[i] += h * v_[i];
     Rotate(h * w_[i], q_[i]);
@@ -368,10 +479,10 @@ void ExactChain::SubStep(double h, double payout_rate) {
     UpdateInertia(0);
     SplitOrMerge();
   }
-  Project();
+  if (params_.stabilisation == JointStabilisation::kProjection) Project();
 }
 
-void ExactChain::SplitOrMerge() {
+bool ExactChain::SplitOrMerge() {
   const double el = params_.element_length;
   if (l_[0] > params_.max_element_ratio * el) {
     // Split a piece of the nominal length off the far side, moving rigidly with the element.
@@ -398,7 +509,9 @@ void ExactChain::SplitOrMerge() {
     inertia_a_.insert(inertia_a_.begin(), 0.0);
     UpdateInertia(0);
     force_.insert(force_.begin() + 1, force_[0]);
-  } else if (l_[0] < params_.min_element_ratio * el && size() > 1) {
+    return true;
+  }
+  if (l_[0] < params_.min_element_ratio * el && size() > 1) {
     // Merge the short element into its neighbour, keeping mass, momentum and angular momentum.
     const Vector3d a0 = AxisOf(q_[0]);
     const Vector3d a1 = AxisOf(q_[1]);
@@ -436,7 +549,9 @@ void ExactChain::SplitOrMerge() {
     inertia_t_.erase(inertia_t_.begin());
     inertia_a_.erase(inertia_a_.begin());
     force_.erase(force_.begin() + 1);
+    return true;
   }
+  return false;
 }
 
 void ExactChain::Project() {

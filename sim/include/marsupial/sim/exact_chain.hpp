@@ -10,6 +10,12 @@
 
 namespace marsupial::sim {
 
+/// How the joints are kept closed against the drift of each step.
+enum class JointStabilisation {
+  kProjection,  ///< Positions projected back onto the joints after each step (gaps ~1e-13 m).
+  kBaumgarte,   ///< A velocity bias of erp x gap / step, as ODE does (gaps O(step^2)).
+};
+
 /// Physical and numerical parameters of the exact chain, SI units.
 struct ExactChainParams {
   double linear_density = 0.01 / 0.15;  ///< Mass per length [kg/m], > 0.
@@ -24,7 +30,10 @@ struct ExactChainParams {
   double min_element_ratio = 0.5;
   /// The element at end A splits off an element_length piece above this, >= 1 + min ratio.
   double max_element_ratio = 2.0;
+  JointStabilisation stabilisation = JointStabilisation::kProjection;
+  double erp = 0.2;          ///< Fraction of a gap removed per step under kBaumgarte, in (0, 1].
   double step_safety = 0.8;  ///< Fraction of the tension stability limit used as step, in (0, 1].
+  double max_step_s = 0.01;  ///< Longest step, for accuracy [s], > 0.
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -kGravity);  ///< [m/s^2].
 
   /// Throws InputError naming the first field that breaks its rule.
@@ -45,6 +54,14 @@ struct ChainEnd {
   Eigen::Matrix3d mobility = Eigen::Matrix3d::Zero();
 };
 
+/// A point of an element that touches (or may touch within the step) the ground or a voxel.
+struct ChainContact {
+  int element_from_b = 0;  ///< Element index counted from end B (0 = the element at end B).
+  double s = 0.0;          ///< Point on the element's axis from its centre [m], in [-l/2, l/2].
+  Eigen::Vector3d n_W = Eigen::Vector3d::UnitZ();  ///< Unit normal out of the obstacle.
+  double distance = 0.0;  ///< Gap between the capsule surface and the obstacle [m], < 0 inside.
+};
+
 enum class ChainStepStatus {
   kOk,        ///< Stepped; joints closed.
   kDiverged,  ///< The state became non-finite or a joint opened; the chain is unusable.
@@ -56,6 +73,7 @@ struct ChainStepResult {
   Eigen::Vector3d f_W_a = Eigen::Vector3d::Zero();  ///< Mean force of the tether on end A [N].
   Eigen::Vector3d f_W_b = Eigen::Vector3d::Zero();  ///< Mean force of the tether on end B [N].
   int substeps = 0;                                 ///< Solves done.
+  int contacts = 0;                                 ///< Contacts that pushed in the last solve.
   double step_s = 0.0;                              ///< Step used by each solve [s].
   double max_gap = 0.0;                             ///< Largest joint gap after the step [m].
 };
@@ -73,10 +91,18 @@ class ExactChain {
   ExactChain(const ExactChainParams& params, const std::vector<Eigen::Vector3d>& p_W_joints);
 
   /// Advances by `dt` [s] > 0, sub-stepping below the stability limit; `payout_rate` [m/s] grows
-  /// (or, negative, shrinks) the tether at end A.
-  ChainStepResult Step(double dt, const ChainEnd& a, const ChainEnd& b, double payout_rate = 0.0);
+  /// (or, negative, shrinks) the tether at end A. `contacts` (gaps measured at the start) are
+  /// solved with Coulomb friction `friction` as speculative constraints: a contact with gap d
+  /// lets its point approach by at most d over the Step.
+  ChainStepResult Step(double dt,
+                       const ChainEnd& a,
+                       const ChainEnd& b,
+                       double payout_rate = 0.0,
+                       const std::vector<ChainContact>& contacts = {},
+                       double friction = 0.0);
 
-  /// Largest stable step for the tensions of the last solve, times step_safety [s].
+  /// The step Step uses: step_safety times the stability limit for the tensions of the last
+  /// solve, at most max_step_s [s].
   double StableStep() const;
 
   int size() const { return static_cast<int>(l_.size()); }  ///< Elements.
@@ -95,6 +121,9 @@ class ExactChain {
   const Eigen::Quaterniond& orientation(int i) const { return q_[i]; }    ///< Axis = body z.
   double element_length(int i) const { return l_[i]; }                    ///< [m].
   double mass(int i) const { return m_[i]; }                              ///< [kg].
+  /// Moment of inertia about an axis through the centre across the element [kg m^2].
+  double transverse_inertia(int i) const { return inertia_t_[i]; }
+  double axial_inertia(int i) const { return inertia_a_[i]; }  ///< About its axis [kg m^2].
   Eigen::Vector3d axis(int i) const;  ///< Unit vector from the element's first to last joint.
 
   /// Sets an element's velocity; the next step removes what breaks the joints.
@@ -104,10 +133,14 @@ class ExactChain {
   double PotentialEnergy() const;  ///< Gravity plus joint springs [J].
 
  private:
-  void SubStep(double h, double payout_rate);
+  void SubStep(double h, double payout_rate, double friction);
+  void SolveContacts(double h, double friction);
+  void SolveBanded(int blocks,
+                   const std::vector<Eigen::Vector3d>& rhs,
+                   std::vector<Eigen::Vector3d>& sol) const;
   void UpdateInertia(int i);
   void Project();
-  void SplitOrMerge();
+  bool SplitOrMerge();
   void ComputeGaps();
 
   ExactChainParams params_;
@@ -127,6 +160,13 @@ class ExactChain {
   std::vector<Eigen::Matrix3d> diag_, dinv_, lower_, axis_outer_;
   std::vector<Eigen::Vector3d> rhs_, sol_, gap_, a_axis_, torque_;
   std::vector<double> band2_, minv_;
+  // Contacts of the current Step, their gaps left and their impulses.
+  std::vector<ChainContact> contacts_;
+  std::vector<double> contact_gap_;
+  std::vector<Eigen::Vector3d> contact_impulse_;
+  std::vector<Eigen::Vector3d> rhs_base_, element_impulse_;
+  std::vector<int> contacts_per_element_;
+  int active_contacts_ = 0;
 };
 
 }  // namespace marsupial::sim
