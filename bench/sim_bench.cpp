@@ -2,6 +2,7 @@
 // ground, the UAV holding at 45 degrees elevation from the outlet with the tether 20 % longer
 // than the straight distance, recording at the default rates. One benchmark per backend and N.
 #include <cmath>
+#include <ctime>
 #include <sstream>
 
 #include <benchmark/benchmark.h>
@@ -47,12 +48,14 @@ void Hanging(benchmark::State& state, TetherBackend backend) {
 
   double sim_time = 0.0;
   double wall_time = 0.0;
+  double cpu_time = 0.0;
   for (auto _ : state) {
     std::ostringstream uav, ugv, events, rows;
     marsupial::sim::CsvRecorder recorder(uav, ugv, events, rows);
     marsupial::sim::SimulationOptions options;
     options.uav_start = p_WA;
     options.deployed_length = length;
+    const std::clock_t cpu_start = std::clock();
     try {
       const auto summary = marsupial::sim::Simulate(model, mission, std::move(options), &recorder);
       if (summary.status == marsupial::sim::SimStatus::kDiverged) {
@@ -61,6 +64,7 @@ void Hanging(benchmark::State& state, TetherBackend backend) {
       }
       sim_time += summary.sim_time_s;
       wall_time += summary.wall_time_s;
+      cpu_time += static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
       state.SetIterationTime(summary.wall_time_s);
     } catch (const marsupial::InputError& e) {
       state.SkipWithError(e.what());
@@ -68,7 +72,9 @@ void Hanging(benchmark::State& state, TetherBackend backend) {
     }
   }
   state.counters["real_time_factor"] = sim_time / wall_time;
-  state.counters["step_ms"] = 1e3 * wall_time / (sim_time / sim.step_s);
+  // On a shared machine the process's CPU time is the steadier measure.
+  state.counters["cpu_real_time_factor"] = sim_time / cpu_time;
+  state.counters["cpu_step_ms"] = 1e3 * cpu_time / (sim_time / sim.step_s);
 }
 
 void HangingOde(benchmark::State& state) { Hanging(state, TetherBackend::kOde); }

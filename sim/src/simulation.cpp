@@ -214,12 +214,13 @@ Simulation::Impl::Impl(const Model& m, const Mission& mission_in, SimulationOpti
   max_length =
       std::min({model.tether.max_length, model.robot.winch.capacity, layout.total_length()});
   min_length = std::min(layout.joint_arc[free], initial_length);
-  if (initial_length < distance || initial_length > layout.total_length()) {
+  if (initial_length < distance - 1e-9 || initial_length > layout.total_length() + 1e-9) {
     throw InputError("tether",
                      std::to_string(initial_length),
                      "the initial hanging length must lie between the outlet-to-UAV distance and "
                      "the tether's total length");
   }
+  initial_length = std::min(initial_length, layout.total_length());
   winch.length = initial_length;
   target_length = initial_length;
   contacts = std::make_unique<ContactGeometry>(model);

@@ -1,6 +1,7 @@
 // Whole missions on the ode backend: the paper's scenarios 1-3 on flat ground and the theatre
 // mission on its map, in both winch modes, judged from the recorded CSV rows.
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -9,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "marsupial/maps/world.hpp"
+#include "marsupial/mission/input_error.hpp"
 #include "marsupial/mission/mission_io.hpp"
 #include "marsupial/sim/model.hpp"
 #include "marsupial/sim/recorder.hpp"
@@ -18,6 +20,31 @@ namespace marsupial::sim {
 namespace {
 
 const std::filesystem::path kData = MARSUPIAL_SHARED_DATA_DIR;
+
+// The ode backend runs about 3x faster than real time here, so by default it flies the first
+// `ode_waypoints` of a mission; MARSUPIAL_FULL_MISSIONS=1 flies them all. Other backends fly
+// whole missions.
+int WaypointsToFly(TetherBackend backend, int total, int ode_waypoints) {
+  if (backend != TetherBackend::kOde || std::getenv("MARSUPIAL_FULL_MISSIONS") != nullptr) {
+    return total;
+  }
+  return std::min(total, ode_waypoints);
+}
+
+// Skips (returns true) when this build has no such backend.
+bool BackendMissing(TetherBackend backend) {
+  try {
+    SimConfig sim;
+    sim.backend = backend;
+    const Model model = MakeModel(RobotConfig{}, TetherConfig{}, sim);
+    Mission mission;
+    mission.waypoints.push_back({});
+    Simulation probe(model, mission);
+    return false;
+  } catch (const InputError&) {
+    return true;
+  }
+}
 
 struct RunResult {
   SimSummary summary;
@@ -54,9 +81,13 @@ double PathLength(const std::vector<Eigen::Vector3d>& points, int dims) {
   return length;
 }
 
-RunResult Simulate(const Mission& mission, WinchMode mode, const maps::World* world) {
+RunResult Simulate(const Mission& mission,
+                   WinchMode mode,
+                   TetherBackend backend,
+                   const maps::World* world) {
   SimConfig sim;
   sim.winch_mode = mode;
+  sim.backend = backend;
   const Model model = MakeModel(RobotConfig{}, TetherConfig{}, sim, world);
   std::ostringstream uav, ugv, events, tether;
   CsvRecorder recorder(uav, ugv, events, tether);
@@ -68,16 +99,20 @@ RunResult Simulate(const Mission& mission, WinchMode mode, const maps::World* wo
   return run;
 }
 
-class ScenarioTest : public ::testing::TestWithParam<std::tuple<const char*, WinchMode>> {};
+class ScenarioTest
+    : public ::testing::TestWithParam<std::tuple<const char*, WinchMode, TetherBackend>> {};
 
 TEST_P(ScenarioTest, ReachesEveryTargetAlongTheWaypointPolyline) {
-  const auto [file, mode] = GetParam();
+  const auto [file, mode, backend] = GetParam();
   const std::filesystem::path path = kData / "missions" / file;
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "no shared data at " << path;
-  const Mission mission = LoadMission(path);
-  const RunResult run = Simulate(mission, mode, nullptr);
+  if (BackendMissing(backend)) GTEST_SKIP() << "no " << EnumName(backend) << " backend";
+  Mission mission = LoadMission(path);
+  const int total = static_cast<int>(mission.waypoints.size());
+  mission.waypoints.resize(WaypointsToFly(backend, total, 8));
+  const RunResult run = Simulate(mission, mode, backend, nullptr);
   ASSERT_EQ(run.summary.status, SimStatus::kCompleted) << run.summary.message;
-  EXPECT_EQ(run.summary.targets_reached, 20);
+  EXPECT_EQ(run.summary.targets_reached, static_cast<int>(mission.waypoints.size()));
   EXPECT_EQ(run.summary.targets_missed, 0);
 
   // Path lengths against the polyline from the start through the waypoints.
@@ -106,9 +141,10 @@ INSTANTIATE_TEST_SUITE_P(
     PaperScenarios,
     ScenarioTest,
     ::testing::Combine(::testing::Values("test1.yaml", "test2.yaml", "test3.yaml"),
-                       ::testing::Values(WinchMode::kRtta, WinchMode::kPtr)));
+                       ::testing::Values(WinchMode::kRtta, WinchMode::kPtr),
+                       ::testing::Values(TetherBackend::kOde, TetherBackend::kExact)));
 
-class TheatreTest : public ::testing::TestWithParam<WinchMode> {};
+class TheatreTest : public ::testing::TestWithParam<std::tuple<WinchMode, TetherBackend>> {};
 
 TEST_P(TheatreTest, FirstWaypointsOfTheTheatreMissionRunToTheEnd) {
   const std::filesystem::path mission_path = kData / "missions" / "teatro_mission.yaml";
@@ -116,21 +152,24 @@ TEST_P(TheatreTest, FirstWaypointsOfTheTheatreMissionRunToTheEnd) {
   if (!std::filesystem::exists(mission_path) || !std::filesystem::exists(map_path)) {
     GTEST_SKIP() << "no shared data at " << kData;
   }
+  const auto [mode, backend] = GetParam();
+  if (BackendMissing(backend)) GTEST_SKIP() << "no " << EnumName(backend) << " backend";
   Mission mission = LoadMission(mission_path);
-  // The ode backend runs the first 30 waypoints to keep the suite short.
-  mission.waypoints.resize(30);
+  mission.waypoints.resize(WaypointsToFly(backend, 100, 30));
+  const int n = static_cast<int>(mission.waypoints.size());
   maps::Box box = maps::Box::Empty();
   for (const Waypoint& w : mission.waypoints) box = box.Including(w.p_WG).Including(w.p_WA);
   const maps::World world = maps::LoadWorld(map_path, box.Inflated(2.0));
-  const RunResult run = Simulate(mission, GetParam(), &world);
+  const RunResult run = Simulate(mission, mode, backend, &world);
   ASSERT_EQ(run.summary.status, SimStatus::kCompleted) << run.summary.message;
-  EXPECT_EQ(run.summary.targets_reached + run.summary.targets_missed, 30);
-  EXPECT_GE(run.summary.targets_reached, 28) << run.events;
+  EXPECT_EQ(run.summary.targets_reached, n) << run.events;
 }
 
 INSTANTIATE_TEST_SUITE_P(Theatre,
                          TheatreTest,
-                         ::testing::Values(WinchMode::kRtta, WinchMode::kPtr));
+                         ::testing::Combine(::testing::Values(WinchMode::kRtta, WinchMode::kPtr),
+                                            ::testing::Values(TetherBackend::kOde,
+                                                              TetherBackend::kExact)));
 
 }  // namespace
 }  // namespace marsupial::sim
