@@ -8,6 +8,7 @@ marsupial_module(sim
     src/contact_geometry.cpp
     src/controllers.cpp
     src/exact/exact_chain.cpp
+    src/exact/exact_tether.cpp
     src/live_command.cpp
     src/model.cpp
     src/ode_tether.cpp

@@ -8,7 +8,7 @@ std::unique_ptr<TetherPhysics> MakeTetherPhysics(TetherBackend kind, const Tethe
     case TetherBackend::kOde:
       return MakeOdeTether(init);
     case TetherBackend::kExact:
-      return nullptr;
+      return MakeExactTether(init);
   }
   return nullptr;
 }

@@ -74,6 +74,9 @@ class TetherPhysics {
 /// The ODE backend: capsule bodies, ball joints, implicit damping motors, QuickStep.
 std::unique_ptr<TetherPhysics> MakeOdeTether(const TetherInit& init);
 
+/// The exact backend: a linear-time direct solve of the chain (sim/src/exact/exact_tether.cpp).
+std::unique_ptr<TetherPhysics> MakeExactTether(const TetherInit& init);
+
 /// The backend `kind` names; nullptr when this build has no such backend.
 std::unique_ptr<TetherPhysics> MakeTetherPhysics(TetherBackend kind, const TetherInit& init);
 

@@ -1,0 +1,256 @@
+// The exact tether backend: ExactChain between the drum outlet and the UAV, coupled to the ODE
+// bodies through their mobility at the anchors.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+#include <ode/ode.h>
+
+#include "marsupial/sim/exact_chain.hpp"
+
+#include "../contact_geometry.hpp"
+#include "../tether_physics.hpp"
+
+namespace marsupial::sim {
+namespace {
+
+// Elements within this of an obstacle get a (speculative) contact [m].
+constexpr double kContactMargin = 0.02;
+constexpr double kMaxSpeed = 200.0;  // [m/s] faster is divergence.
+
+Eigen::Vector3d ToEigen(const dReal* v) { return {v[0], v[1], v[2]}; }
+
+Eigen::Matrix3d RotationOf(dBodyID body) {
+  const dReal* r = dBodyGetRotation(body);
+  Eigen::Matrix3d m;
+  m << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
+  return m;
+}
+
+Eigen::Matrix3d Skew(const Eigen::Vector3d& x) {
+  Eigen::Matrix3d s;
+  s << 0.0, -x.z(), x.y(), x.z(), 0.0, -x.x(), -x.y(), x.x(), 0.0;
+  return s;
+}
+
+// Closest points of the segment [a, b] and an axis-aligned cube, by alternating projections.
+void SegmentBoxClosest(const Eigen::Vector3d& a,
+                       const Eigen::Vector3d& b,
+                       const ContactBox& box,
+                       Eigen::Vector3d* on_segment,
+                       Eigen::Vector3d* on_box) {
+  const Eigen::Vector3d lo = box.centre.array() - 0.5 * box.size;
+  const Eigen::Vector3d hi = box.centre.array() + 0.5 * box.size;
+  const Eigen::Vector3d d = b - a;
+  const double dd = std::max(d.squaredNorm(), 1e-300);
+  Eigen::Vector3d p = 0.5 * (a + b);
+  Eigen::Vector3d q = p.cwiseMax(lo).cwiseMin(hi);
+  for (int it = 0; it < 8; ++it) {
+    const double t = std::clamp((q - a).dot(d) / dd, 0.0, 1.0);
+    p = a + t * d;
+    q = p.cwiseMax(lo).cwiseMin(hi);
+  }
+  *on_segment = p;
+  *on_box = q;
+}
+
+class ExactTether final : public TetherPhysics {
+ public:
+  explicit ExactTether(const TetherInit& init);
+
+  void SetDeployedLength(double length) override { target_length_ = length; }
+  double deployed_length() const override { return chain_->length(); }
+  void Step(double dt) override;
+  void HangingJoints(std::vector<TetherJointState>* joints) const override;
+  Eigen::Vector3d UavEndForce() const override { return uav_force_; }
+  Eigen::Vector3d DrumEndForce() const override { return drum_force_; }
+  int contact_count() const override { return contact_count_; }
+  int element_count() const override { return chain_->size(); }
+  std::string Divergence() const override { return divergence_; }
+
+ private:
+  ChainEnd EndOf(const TetherAnchor& anchor, bool free) const;
+  void FindContacts();
+
+  const Model* model_ = nullptr;
+  dWorldID world_ = nullptr;
+  TetherAnchor uav_;
+  TetherAnchor drum_;
+  const ContactGeometry* contacts_ = nullptr;
+  std::unique_ptr<ExactChain> chain_;
+  double target_length_ = 0.0;
+  std::vector<ChainContact> chain_contacts_;
+  std::vector<ContactCache> caches_;  // By element index from the UAV.
+  std::vector<ContactBox> boxes_;
+  Eigen::Vector3d uav_force_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d drum_force_ = Eigen::Vector3d::Zero();
+  int contact_count_ = 0;
+  std::string divergence_;
+};
+
+ExactTether::ExactTether(const TetherInit& init)
+    : model_(init.model),
+      world_(init.world),
+      uav_(init.uav),
+      drum_(init.drum),
+      contacts_(init.contacts),
+      target_length_(init.deployed_length) {
+  // The chain runs from the outlet (end A, where it pays out) to the UAV (end B).
+  std::vector<Eigen::Vector3d> joints(init.p_W_joints.rbegin(), init.p_W_joints.rend());
+  ExactChainParams params = ExactChainParamsFrom(model_->tether);
+  chain_ = std::make_unique<ExactChain>(params, joints);
+  dWorldSetQuickStepNumIterations(world_, model_->sim.ode_iterations);
+}
+
+ChainEnd ExactTether::EndOf(const TetherAnchor& anchor, bool free) const {
+  const dBodyID body = anchor.body;
+  const Eigen::Matrix3d R = RotationOf(body);
+  const Eigen::Vector3d r = R * anchor.p_BA;
+  const Eigen::Vector3d w = ToEigen(dBodyGetAngularVel(body));
+  ChainEnd end;
+  end.p_W = ToEigen(dBodyGetPosition(body)) + r;
+  end.v_W = ToEigen(dBodyGetLinearVel(body)) + w.cross(r);
+  if (!free) return end;
+  // A free rigid body: its anchor accelerates with the forces already on it and moves by
+  // (1/m) I - [r]x I_W^-1 [r]x per unit impulse at the anchor.
+  dMass mass;
+  dBodyGetMass(body, &mass);
+  Eigen::Matrix3d inertia_B;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) inertia_B(i, j) = mass.I[i * 4 + j];
+  }
+  const Eigen::Matrix3d inertia_inv = R * inertia_B.inverse() * R.transpose();
+  Eigen::Vector3d a = ToEigen(dBodyGetForce(body)) / mass.mass;
+  if (dBodyGetGravityMode(body)) {
+    dVector3 g;
+    dWorldGetGravity(world_, g);
+    a += ToEigen(g);
+  }
+  const Eigen::Vector3d alpha = inertia_inv * ToEigen(dBodyGetTorque(body));
+  end.a_W = a + alpha.cross(r) + w.cross(w.cross(r));
+  end.mobility = Eigen::Matrix3d::Identity() / mass.mass - Skew(r) * inertia_inv * Skew(r);
+  return end;
+}
+
+void ExactTether::FindContacts() {
+  chain_contacts_.clear();
+  if (contacts_ == nullptr) return;
+  const ExactChain& chain = *chain_;
+  const int n = chain.size();
+  const double radius = model_->tether.radius;
+  caches_.resize(n);
+  for (int from_b = 0; from_b < n; ++from_b) {
+    const int i = n - 1 - from_b;
+    const Eigen::Vector3d c = chain.center(i);
+    const Eigen::Vector3d u = chain.axis(i);
+    const double half = 0.5 * chain.element_length(i);
+    const Eigen::Vector3d a = c - half * u;
+    const Eigen::Vector3d b = c + half * u;
+    if (const auto plane = contacts_->plane_z()) {
+      for (const double s : {-half, half}) {
+        const double gap = (c + s * u).z() - radius - *plane;
+        if (gap < kContactMargin) {
+          chain_contacts_.push_back({from_b, s, Eigen::Vector3d::UnitZ(), gap});
+        }
+      }
+    }
+    if (!contacts_->has_map()) continue;
+    contacts_->BoxesNear(a, b, radius, kContactMargin, &caches_[from_b], &boxes_);
+    for (const ContactBox& box : boxes_) {
+      Eigen::Vector3d p;
+      Eigen::Vector3d q;
+      SegmentBoxClosest(a, b, box, &p, &q);
+      Eigen::Vector3d normal = p - q;
+      double gap = normal.norm() - radius;
+      if (normal.norm() > 1e-12) {
+        normal.normalize();
+      } else {
+        // The axis is inside the cube: out through the nearest face.
+        const Eigen::Vector3d rel = p - box.centre;
+        int axis = 0;
+        rel.cwiseAbs().maxCoeff(&axis);
+        normal = Eigen::Vector3d::Zero();
+        normal[axis] = rel[axis] >= 0.0 ? 1.0 : -1.0;
+        gap = -(0.5 * box.size - std::abs(rel[axis])) - radius;
+      }
+      if (gap < kContactMargin) {
+        chain_contacts_.push_back({from_b, (p - c).dot(u), normal, gap});
+      }
+    }
+  }
+}
+
+void ExactTether::Step(double dt) {
+  // Ends: the outlet moves with the (kinematic) UGV; the UAV is free unless joined to something.
+  const bool uav_free = dBodyGetNumJoints(uav_.body) == 0 && !dBodyIsKinematic(uav_.body);
+  const ChainEnd drum = EndOf(drum_, false);
+  const ChainEnd uav = EndOf(uav_, uav_free);
+  const double layout_length = model_->layout.total_length();
+  const double target = std::clamp(target_length_, 0.0, layout_length);
+  const double payout = (target - chain_->length()) / dt;
+  FindContacts();
+  const ChainStepResult r =
+      chain_->Step(dt, drum, uav, payout, chain_contacts_, model_->tether.friction);
+  contact_count_ = r.contacts;
+  uav_force_ = r.f_W_b;
+  drum_force_ = r.f_W_a;
+  if (r.status != ChainStepStatus::kOk && divergence_.empty()) {
+    std::ostringstream why;
+    why << "exact tether: a joint opened by " << r.max_gap << " m or the state became non-finite";
+    divergence_ = why.str();
+  }
+  for (int i = 0; i < chain_->size() && divergence_.empty(); ++i) {
+    if (chain_->velocity(i).norm() > kMaxSpeed) {
+      std::ostringstream why;
+      why << "tether element " << chain_->size() - 1 - i << " moves at "
+          << chain_->velocity(i).norm() << " m/s";
+      divergence_ = why.str();
+    }
+  }
+  // The UAV feels the tether's mean force over the step at its anchor; the kinematic UGV does
+  // not move from it.
+  const Eigen::Vector3d p = uav.p_W;
+  if (uav_free)
+    dBodyAddForceAtPos(
+        uav_.body, uav_force_.x(), uav_force_.y(), uav_force_.z(), p.x(), p.y(), p.z());
+  dWorldQuickStep(world_, dt);
+}
+
+void ExactTether::HangingJoints(std::vector<TetherJointState>* joints) const {
+  // Physical joints at their arc lengths from the UAV, placed on the chain's elements (the
+  // element at the drum may span a physical joint: it lies on its straight axis there).
+  joints->clear();
+  const TetherLayout& layout = model_->layout;
+  const ExactChain& chain = *chain_;
+  const int n = chain.size();
+  const double length = chain.length();
+  int j = n;           // Chain joint at the UAV side of the current element.
+  double arc_j = 0.0;  // Its arc length from the UAV.
+  for (std::size_t k = 0; k < layout.joint_arc.size(); ++k) {
+    const double s = layout.joint_arc[k];
+    if (s > length + 1e-9) break;
+    while (j > 0 && arc_j + chain.element_length(j - 1) < s - 1e-12) {
+      arc_j += chain.element_length(j - 1);
+      --j;
+    }
+    if (j == 0) {
+      joints->push_back({chain.JointPosition(0), chain.Tension(0)});
+      continue;
+    }
+    const double l = chain.element_length(j - 1);
+    const double f = std::clamp((s - arc_j) / l, 0.0, 1.0);
+    const Eigen::Vector3d p = (1.0 - f) * chain.JointPosition(j) + f * chain.JointPosition(j - 1);
+    const double t = (1.0 - f) * chain.Tension(j) + f * chain.Tension(j - 1);
+    joints->push_back({p, t});
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<TetherPhysics> MakeExactTether(const TetherInit& init) {
+  return std::make_unique<ExactTether>(init);
+}
+
+}  // namespace marsupial::sim
