@@ -10,5 +10,6 @@ function(marsupial_bench name)
 endfunction()
 
 marsupial_bench(catenary_bench SOURCES catenary_bench.cpp DEPS marsupial::catenary)
+marsupial_bench(maps_bench SOURCES maps_bench.cpp DEPS marsupial::maps)
 marsupial_bench(exact_chain_bench SOURCES exact_chain_bench.cpp DEPS marsupial::sim)
 marsupial_bench(sim_bench SOURCES sim_bench.cpp DEPS marsupial::sim)

@@ -8,12 +8,13 @@ marsupial_module(cli
     src/catenary_command.cpp
     src/command.cpp
     src/evaluate_command.cpp
+    src/map_command.cpp
     src/plan_command.cpp
     src/run_command.cpp
     src/simulate_command.cpp
     src/verify_command.cpp
-  PUBLIC_DEPS CLI11::CLI11 marsupial::mission marsupial::catenary marsupial::sim
-    marsupial::eval marsupial::planner
+  PUBLIC_DEPS CLI11::CLI11 marsupial::mission marsupial::catenary marsupial::maps marsupial::sim
+    marsupial::planner marsupial::eval
   PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(marsupial src/main.cpp)

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
 
   marsupial::cli::CommandStatus status;
   marsupial::cli::AddCatenaryCommand(app, status);
+  marsupial::cli::AddMapCommand(app, status);
   marsupial::cli::AddSimulateCommand(app, status);
   marsupial::cli::AddPlanCommand(app, status);
   marsupial::cli::AddPlanCampaignCommand(app, status);

@@ -6,13 +6,40 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <new>
 #include <string>
+
+#include <sys/mman.h>
 
 #include "marsupial/mission/input_error.hpp"
 
 #include "occupancy_map_impl.hpp"
 
 namespace marsupial::maps {
+namespace detail {
+namespace {
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
+}  // namespace
+
+void* AllocateGrid(std::size_t bytes) {
+  if (bytes < 2 * kHugePage) return ::operator new(bytes);
+  const std::size_t length = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+  void* memory = mmap(nullptr, length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (memory == MAP_FAILED) throw std::bad_alloc();
+  madvise(memory, length, MADV_HUGEPAGE);  // advice only: failure leaves normal pages
+  return memory;
+}
+
+void FreeGrid(void* memory, std::size_t bytes) {
+  if (bytes < 2 * kHugePage) {
+    ::operator delete(memory);
+    return;
+  }
+  munmap(memory, (bytes + kHugePage - 1) / kHugePage * kHugePage);
+}
+
+}  // namespace detail
+
 namespace {
 
 constexpr float kFar = std::numeric_limits<float>::infinity();
@@ -90,7 +117,7 @@ void TransformLine(float* line, int n, Envelope& envelope, std::vector<float>& o
 // first element of line l, and consecutive lines start at consecutive elements when stride > 1,
 // so kBlock lines are gathered together and share cache lines.
 template <typename LineStart>
-void TransformAxis(std::vector<float>& data,
+void TransformAxis(std::vector<float, detail::GridAllocator<float>>& data,
                    int n,
                    std::size_t stride,
                    std::size_t line_count,
@@ -133,6 +160,9 @@ void DistanceFieldOptions::Validate() const {
   if (std::isnan(max_distance) || max_distance <= 0.0) {
     throw InputError("field.max_distance", std::to_string(max_distance), "must be > 0 m");
   }
+  if (max_nodes < 8) {
+    throw InputError("field.max_nodes", std::to_string(max_nodes), "must be >= 8");
+  }
   if (!std::isfinite(resolution) || resolution < 0.0) {
     throw InputError("field.resolution",
                      std::to_string(resolution),
@@ -174,15 +204,29 @@ DistanceField DistanceField::Build(const OccupancyMap& map,
   field.ny_ = n[1];
   field.nz_ = n[2];
   field.bounds_ = {origin, origin + res * Eigen::Vector3d(n[0] - 1, n[1] - 1, n[2] - 1)};
+  field.top_x_ = n[0] - 1;
+  field.top_y_ = n[1] - 1;
+  field.top_z_ = n[2] - 1;
+  field.stride_y_ = static_cast<std::size_t>(n[0]);
+  field.stride_z_ = field.stride_y_ * static_cast<std::size_t>(n[1]);
   const std::size_t sx = 1;
   const std::size_t sy = static_cast<std::size_t>(n[0]);
   const std::size_t sz = sy * static_cast<std::size_t>(n[1]);
   const std::size_t count = sz * static_cast<std::size_t>(n[2]);
+  if (count > options.max_nodes) {
+    throw InputError(
+        "field.box",
+        std::to_string(region.max.x() - region.min.x()) + " x " +
+            std::to_string(region.max.y() - region.min.y()) + " x " +
+            std::to_string(region.max.z() - region.min.z()) + " m",
+        "needs " + std::to_string(count) +
+            " grid nodes, more than field.max_nodes = " + std::to_string(options.max_nodes));
+  }
 
   // Obstacle cells (each node's cube of edge `res`): 0, others infinite.
   const bool unknown_occupied = map.options().unknown == UnknownSpace::kOccupied;
   field.data_.assign(count, unknown_occupied ? 0.0f : kFar);
-  std::vector<float>& data = field.data_;
+  auto& data = field.data_;
   const octomap::OcTree& tree = *map.impl().tree;
   const Box cover = {origin - Eigen::Vector3d::Constant(0.5 * res),
                      field.bounds_.max + Eigen::Vector3d::Constant(0.5 * res)};
@@ -239,66 +283,24 @@ DistanceField DistanceField::Build(const OccupancyMap& map,
   return field;
 }
 
-double DistanceField::Distance(const Eigen::Vector3d& p) const { return Interpolate(p, nullptr); }
-
-double DistanceField::Distance(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const {
-  return Interpolate(p, gradient);
-}
-
-double DistanceField::Interpolate(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const {
+double DistanceField::DistanceOutside(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const {
   assert(!data_.empty());
-  Eigen::Vector3d u = (p - origin_) * inverse_resolution_;
-  const Eigen::Vector3d top(nx_ - 1, ny_ - 1, nz_ - 1);
-  const bool outside = (u.array() < 0.0).any() || (u.array() > top.array()).any();
-  Eigen::Vector3d q = p;
-  if (outside) {
-    u = u.cwiseMax(0.0).cwiseMin(top);
-    q = origin_ + resolution_ * u;
+  if (!p.allFinite()) {
+    if (gradient != nullptr) gradient->setZero();
+    return std::numeric_limits<double>::quiet_NaN();
   }
-  const int i = std::min(static_cast<int>(u.x()), nx_ - 2);
-  const int j = std::min(static_cast<int>(u.y()), ny_ - 2);
-  const int k = std::min(static_cast<int>(u.z()), nz_ - 2);
-  const double tx = u.x() - i;
-  const double ty = u.y() - j;
-  const double tz = u.z() - k;
-  const std::size_t sy = static_cast<std::size_t>(nx_);
-  const std::size_t sz = sy * static_cast<std::size_t>(ny_);
-  const float* c = data_.data() + i + sy * j + sz * k;
-  const double c000 = c[0];
-  const double c100 = c[1];
-  const double c010 = c[sy];
-  const double c110 = c[sy + 1];
-  const double c001 = c[sz];
-  const double c101 = c[sz + 1];
-  const double c011 = c[sz + sy];
-  const double c111 = c[sz + sy + 1];
-  // Along x, then y, then z.
-  const double c00 = c000 + tx * (c100 - c000);
-  const double c10 = c010 + tx * (c110 - c010);
-  const double c01 = c001 + tx * (c101 - c001);
-  const double c11 = c011 + tx * (c111 - c011);
-  const double c0 = c00 + ty * (c10 - c00);
-  const double c1 = c01 + ty * (c11 - c01);
-  double d = c0 + tz * (c1 - c0);
-  if (gradient != nullptr) {
-    const double dx0 = (c100 - c000) + ty * ((c110 - c010) - (c100 - c000));
-    const double dx1 = (c101 - c001) + ty * ((c111 - c011) - (c101 - c001));
-    const double dy0 = c10 - c00;
-    const double dy1 = c11 - c01;
-    *gradient = Eigen::Vector3d(dx0 + tz * (dx1 - dx0), dy0 + tz * (dy1 - dy0), c1 - c0) *
-                inverse_resolution_;
-  }
-  if (outside) {
-    // Field at the nearest grid point plus the distance to it; its gradient accordingly.
-    const Eigen::Vector3d offset = p - q;
-    const double gap = offset.norm();
-    d += gap;
-    if (gradient != nullptr) {
-      for (int a = 0; a < 3; ++a) {
-        if (offset[a] != 0.0) (*gradient)[a] = 0.0;
-      }
-      *gradient += offset / gap;
+  // Field at the nearest grid point q plus the distance to it; its gradient accordingly.
+  const Eigen::Vector3d top(top_x_, top_y_, top_z_);
+  const Eigen::Vector3d u = ((p - origin_) * inverse_resolution_).cwiseMax(0.0).cwiseMin(top);
+  const Eigen::Vector3d q = origin_ + resolution_ * u;
+  const Eigen::Vector3d offset = p - q;
+  const double gap = offset.norm();
+  const double d = Interpolate(u.x(), u.y(), u.z(), gradient) + gap;
+  if (gradient != nullptr && gap > 0.0) {
+    for (int a = 0; a < 3; ++a) {
+      if (offset[a] != 0.0) (*gradient)[a] = 0.0;
     }
+    *gradient += offset / gap;
   }
   return d;
 }

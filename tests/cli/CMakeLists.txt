@@ -5,3 +5,9 @@ marsupial_test(cli_catenary_command_test
   DEPS marsupial::catenary nlohmann_json::nlohmann_json
   LABEL unit)
 add_dependencies(cli_catenary_command_test marsupial)
+
+marsupial_test(cli_map_command_test
+  SOURCES map_command_test.cpp
+  DEPS marsupial::maps nlohmann_json::nlohmann_json
+  LABEL unit)
+add_dependencies(cli_map_command_test marsupial)

@@ -10,6 +10,9 @@ namespace marsupial::cli {
 /// `marsupial catenary`: the tether hanging between two points.
 void AddCatenaryCommand(CLI::App& app, CommandStatus& status);
 
+/// `marsupial map`: map facts (`info`) and distances to occupied voxels (`distance`).
+void AddMapCommand(CLI::App& app, CommandStatus& status);
+
 /// `marsupial simulate`: a mission in the physics simulator, written to a run folder.
 void AddSimulateCommand(CLI::App& app, CommandStatus& status);
 

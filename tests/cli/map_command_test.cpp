@@ -1,0 +1,136 @@
+// Tests of `marsupial map`: info and distance outputs, exit statuses and one-line input errors.
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include "marsupial/maps/occupancy_map.hpp"
+
+namespace {
+
+struct ProcessResult {
+  int status = -1;
+  std::string out;  // stdout, with stderr appended when requested
+};
+
+ProcessResult RunMarsupial(const std::string& arguments, bool with_stderr = false) {
+  const std::string command = std::string(MARSUPIAL_BINARY_DIR "/cli/marsupial ") + arguments +
+                              (with_stderr ? " 2>&1" : " 2>/dev/null");
+  ProcessResult run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
+  const int raw = pclose(pipe);
+  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return run;
+}
+
+std::filesystem::path Scratch() {
+  const auto dir = std::filesystem::path(MARSUPIAL_BINARY_DIR) / "test_scratch" / "cli_map";
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// Two occupied voxels of 0.1 m and one free one.
+std::filesystem::path TinyMap() {
+  const auto path = Scratch() / "tiny.bt";
+  marsupial::maps::OccupancyMap::FromVoxels(
+      0.1, {{0.05, 0.05, 0.05}, {1.05, 0.05, 0.05}}, {{0.55, 0.05, 0.05}})
+      .Save(path);
+  return path;
+}
+
+int LineCount(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(MapCommand, InfoJsonCountsLeavesAndBounds) {
+  const ProcessResult run = RunMarsupial("map info " + TinyMap().string() + " --format json");
+  ASSERT_EQ(run.status, 0) << run.out;
+  const nlohmann::json json = nlohmann::json::parse(run.out);
+  EXPECT_DOUBLE_EQ(json.at("resolution").get<double>(), 0.1);
+  EXPECT_EQ(json.at("occupied_leaves").get<int>(), 2);
+  EXPECT_EQ(json.at("free_leaves").get<int>(), 1);
+  EXPECT_NEAR(json.at("occupied_bounds").at("max").at(0).get<double>(), 1.1, 1e-9);
+  EXPECT_NEAR(json.at("occupied_bounds").at("min").at(2).get<double>(), 0.0, 1e-9);
+}
+
+TEST(MapCommand, InfoTextNamesTheCounts) {
+  const ProcessResult run = RunMarsupial("map info " + TinyMap().string());
+  ASSERT_EQ(run.status, 0);
+  EXPECT_NE(run.out.find("occupied leaves: 2"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("resolution:      0.1 m"), std::string::npos) << run.out;
+}
+
+TEST(MapCommand, DistanceAtAPointIsTheDistanceToTheNearestVoxelFace) {
+  const ProcessResult run =
+      RunMarsupial("map distance " + TinyMap().string() + " --at 0.55,0.05,0.05 --format json");
+  ASSERT_EQ(run.status, 0) << run.out;
+  const nlohmann::json json = nlohmann::json::parse(run.out);
+  ASSERT_EQ(json.at("points").size(), 1u);
+  // Halfway between the two voxels: 0.45 m to either face.
+  EXPECT_NEAR(json.at("points").at(0).at("distance").get<double>(), 0.45, 1e-6);
+  EXPECT_EQ(json.at("points").at(0).at("cell"), "free");
+}
+
+TEST(MapCommand, DistanceReadsAPointsFile) {
+  const auto csv = Scratch() / "points.csv";
+  std::ofstream(csv) << "x,y,z\n0.55,0.05,0.05\n\n# comment\n0.05,0.05,0.55\n";
+  const ProcessResult run = RunMarsupial("map distance " + TinyMap().string() + " --points " +
+                                         csv.string() + " --format csv --workspace=-1,-1,-1,2,1,1");
+  ASSERT_EQ(run.status, 0) << run.out;
+  EXPECT_EQ(LineCount(run.out), 3) << run.out;  // header and two points
+  EXPECT_NE(run.out.find("0.55000000000000004,0.050000000000000003,0.050000000000000003,0.4500000"),
+            std::string::npos)
+      << run.out;
+}
+
+TEST(MapCommand, BadPointLineNamesFileAndLine) {
+  const auto csv = Scratch() / "bad.csv";
+  std::ofstream(csv) << "0,0,0\n1,2\n";
+  const ProcessResult run = RunMarsupial(
+      "map distance " + TinyMap().string() + " --points " + csv.string(), /*with_stderr=*/true);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(LineCount(run.out), 1) << run.out;
+  EXPECT_NE(run.out.find(csv.string() + ":2: point = 1,2"), std::string::npos) << run.out;
+}
+
+TEST(MapCommand, BadMapsAndFlagsExitTwoWithOneLine) {
+  const auto corrupt = Scratch() / "corrupt.bt";
+  std::ofstream(corrupt, std::ios::binary)
+      << "# Octomap OcTree binary file\nid OcTree\nsize 10\nres 0.05\ndata\n"
+      << std::string(4000, '\xff');
+  for (const std::string& args :
+       {std::string("map info /nonexistent/map.bt"),
+        "map info " + corrupt.string(),
+        "map info " + TinyMap().string() + " --format csv",
+        "map distance " + TinyMap().string(),
+        "map distance " + TinyMap().string() + " --at 1,2",
+        "map distance " + TinyMap().string() + " --at 0,0,0 --workspace 1,2,3",
+        "map distance " + TinyMap().string() + " --at 0,0,0 --unknown maybe",
+        std::string("map distance builtin:moon --at 0,0,0")}) {
+    SCOPED_TRACE(args);
+    const ProcessResult run = RunMarsupial(args, /*with_stderr=*/true);
+    EXPECT_EQ(run.status, 2) << run.out;
+    EXPECT_EQ(LineCount(run.out), 1) << run.out;
+    EXPECT_EQ(run.out.rfind("marsupial: error: ", 0), 0u) << run.out;
+  }
+}
+
+TEST(MapCommand, BuiltinWorldsAreMaps) {
+  setenv("MARSUPIAL_WORLD_DIR", (Scratch() / "worlds").c_str(), 1);
+  const ProcessResult run = RunMarsupial("map info builtin:room --format json");
+  ASSERT_EQ(run.status, 0) << run.out;
+  EXPECT_GT(nlohmann::json::parse(run.out).at("occupied_leaves").get<int>(), 0);
+}
+
+}  // namespace
