@@ -24,6 +24,7 @@ constexpr double kMaxUavSpeed = 50.0;  // [m/s] faster is divergence.
 constexpr int kStopPollSteps = 100;
 constexpr int kDivergencePollSteps = 10;
 constexpr double kObstacleQueryRange = 1.0;  // [m]
+constexpr double kMaxGroundStep = 0.1;       // [m] larger height changes are holes in the map.
 
 Eigen::Vector3d ToEigen(const dReal* v) { return {v[0], v[1], v[2]}; }
 
@@ -144,6 +145,7 @@ struct Simulation::Impl {
   bool uav_contact = false;
   bool ugv_contact = false;
   bool tether_contact = false;
+  bool ground_gap = false;
   std::vector<EventRow> events;
 };
 
@@ -322,8 +324,18 @@ void Simulation::Impl::ControlUgv(double step) {
   ugv_motion.yaw_rate =
       std::clamp(wanted.yaw_rate, -model.robot.ugv.max_yaw_rate, model.robot.ugv.max_yaw_rate);
   const Eigen::Vector2d next = ugv.p_WG.head<2>() + ugv_motion.v_WG * step;
-  const double z_next = GroundBelow(next.x(), next.y(), ugv.p_WG.z());
-  const double vz = (z_next - ugv.p_WG.z()) / step;
+  // Follow the ground, but not into holes of the map: a height change larger than a step the
+  // UGV can climb keeps the current height, and the vertical speed stays within the limit.
+  double z_next = GroundBelow(next.x(), next.y(), ugv.p_WG.z());
+  if (std::abs(z_next - ugv.p_WG.z()) > kMaxGroundStep) {
+    if (!ground_gap) Emit("ground_gap", wp, z_next - ugv.p_WG.z(), "UGV keeps its height");
+    ground_gap = true;
+    z_next = ugv.p_WG.z();
+  } else {
+    ground_gap = false;
+  }
+  const double max_vz = model.robot.ugv.max_speed;
+  const double vz = std::clamp((z_next - ugv.p_WG.z()) / step, -max_vz, max_vz);
   dBodySetLinearVel(ugv_body, ugv_motion.v_WG.x(), ugv_motion.v_WG.y(), vz);
   dBodySetAngularVel(ugv_body, 0.0, 0.0, ugv_motion.yaw_rate);
 }
