@@ -10,11 +10,17 @@ std::string Format(const std::string& source,
                    const std::string& value,
                    const std::string& rule) {
   std::string out = source;
-  if (line > 0) out += ":" + std::to_string(line);
+  if (line > 0) {
+    out += ':';
+    out += std::to_string(line);
+  }
   if (!out.empty()) out += ": ";
   if (!field.empty()) {
     out += field;
-    if (!value.empty()) out += " = " + value;
+    if (!value.empty()) {
+      out += " = ";
+      out += value;
+    }
     out += ": ";
   }
   out += rule;
