@@ -21,6 +21,10 @@ constexpr double kPi = 3.14159265358979323846;
 // Projection stops once every joint gap is below this [m].
 constexpr double kGapTolerance = 1e-13;
 constexpr int kMaxProjections = 8;
+// A short element at end A merges when its axis is within 2.6 degrees of its neighbour's, or
+// whatever the angle once it is shorter than this fraction of the merge length.
+constexpr double kMergeAlignment = 0.999;
+constexpr double kMergeFraction = 0.2;
 
 Matrix3d Skew(const Vector3d& x) {
   Matrix3d s;
@@ -473,7 +477,7 @@ void ExactChain::SubStep(double h, double payout_rate, double friction) {
   // Pay out or reel in at end A.
   if (payout_rate != 0.0) {
     const double min_length = params_.min_element_ratio * params_.element_length;
-    const double new_length = std::max(l_[0] + h * payout_rate, n == 1 ? min_length : 0.0);
+    const double new_length = std::max(l_[0] + h * payout_rate, n == 1 ? min_length : 1e-3);
     m_[0] = std::max(m_[0] + params_.linear_density * (new_length - l_[0]), 1e-9);
     l_[0] = new_length;
     UpdateInertia(0);
@@ -511,7 +515,11 @@ bool ExactChain::SplitOrMerge() {
     force_.insert(force_.begin() + 1, force_[0]);
     return true;
   }
-  if (l_[0] < params_.min_element_ratio * el && size() > 1) {
+  // Merge once the element is short and nearly in line with its neighbour (the merge drops the
+  // kink between them), or when it is very short whatever the kink.
+  const bool in_line = size() > 1 && AxisOf(q_[0]).dot(AxisOf(q_[1])) > kMergeAlignment;
+  if (size() > 1 && l_[0] < params_.min_element_ratio * el &&
+      (in_line || l_[0] < kMergeFraction * params_.min_element_ratio * el)) {
     // Merge the short element into its neighbour, keeping mass, momentum and angular momentum.
     const Vector3d a0 = AxisOf(q_[0]);
     const Vector3d a1 = AxisOf(q_[1]);

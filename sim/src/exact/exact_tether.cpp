@@ -81,6 +81,7 @@ class ExactTether final : public TetherPhysics {
   const ContactGeometry* contacts_ = nullptr;
   std::unique_ptr<ExactChain> chain_;
   double target_length_ = 0.0;
+  double winch_length_ = 0.0;  // The length the winch has paid out [m].
   std::vector<ChainContact> chain_contacts_;
   std::vector<ContactCache> caches_;  // By element index from the UAV.
   std::vector<ContactBox> boxes_;
@@ -96,7 +97,8 @@ ExactTether::ExactTether(const TetherInit& init)
       uav_(init.uav),
       drum_(init.drum),
       contacts_(init.contacts),
-      target_length_(init.deployed_length) {
+      target_length_(init.deployed_length),
+      winch_length_(init.deployed_length) {
   // The chain runs from the outlet (end A, where it pays out) to the UAV (end B).
   std::vector<Eigen::Vector3d> joints(init.p_W_joints.rbegin(), init.p_W_joints.rend());
   ExactChainParams params = ExactChainParamsFrom(model_->tether);
@@ -188,8 +190,13 @@ void ExactTether::Step(double dt) {
   const ChainEnd drum = EndOf(drum_, false);
   const ChainEnd uav = EndOf(uav_, uav_free);
   const double layout_length = model_->layout.total_length();
-  const double target = std::clamp(target_length_, 0.0, layout_length);
-  const double payout = (target - chain_->length()) / dt;
+  double target = std::clamp(target_length_, 0.0, layout_length);
+  // A winch cannot reel in past taut against an end that cannot move.
+  if (!uav_free) target = std::max(target, (uav.p_W - drum.p_W).norm() + 1e-3);
+  // The winch's rate: a merge that drops a kink near the outlet shortens the chain a little
+  // without the winch turning.
+  const double payout = (target - winch_length_) / dt;
+  winch_length_ = target;
   FindContacts();
   const ChainStepResult r =
       chain_->Step(dt, drum, uav, payout, chain_contacts_, model_->tether.friction);
