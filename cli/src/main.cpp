@@ -1,8 +1,9 @@
 // The marsupial executable: parses the command line and maps failures to exit statuses.
-#include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "marsupial/cli/command.hpp"
 #include "marsupial/cli/commands.hpp"

@@ -1,9 +1,10 @@
 // What every subcommand shares: exit codes, the stop signal and flag parsing.
 #pragma once
 
+#include <string>
+
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
-#include <string>
 
 namespace marsupial::cli {
 
