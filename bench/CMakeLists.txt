@@ -13,3 +13,4 @@ marsupial_bench(catenary_bench SOURCES catenary_bench.cpp DEPS marsupial::catena
 marsupial_bench(maps_bench SOURCES maps_bench.cpp DEPS marsupial::maps)
 marsupial_bench(exact_chain_bench SOURCES exact_chain_bench.cpp DEPS marsupial::sim)
 marsupial_bench(sim_bench SOURCES sim_bench.cpp DEPS marsupial::sim)
+marsupial_bench(planner_bench SOURCES planner_bench.cpp DEPS marsupial::planner)

@@ -12,3 +12,4 @@ target_compile_definitions(03_read_mission PRIVATE MARSUPIAL_SHARED_DATA_DIR="${
 marsupial_example(02_map_distance DEPS marsupial::maps marsupial::catenary)
 marsupial_example(06_evaluate_run DEPS marsupial::eval)
 marsupial_example(04_simulate_mission DEPS marsupial::sim)
+marsupial_example(05_plan_builtin DEPS marsupial::planner)

@@ -426,7 +426,7 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
     return result;
   }
   result.status = PlanStatus::kSolved;
-  result.reason = "solved: UAV within " + Format(scenario.goal.tolerance) + " m of " + Format(goal);
+  result.reason = "UAV within " + Format(scenario.goal.tolerance) + " m of " + Format(goal);
   result.waypoints = std::move(output_waypoints);
   return result;
 }

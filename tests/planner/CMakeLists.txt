@@ -11,3 +11,9 @@ marsupial_test(planner_cost_functors_test SOURCES cost_functors_test.cpp
 target_include_directories(planner_cost_functors_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 
 marsupial_test(planner_plan_test SOURCES plan_test.cpp DEPS marsupial::planner LABEL unit)
+
+# Runs the marsupial executable twice.
+marsupial_test(planner_determinism_test SOURCES determinism_test.cpp LABEL long)
+if(TARGET marsupial)
+  add_dependencies(planner_determinism_test marsupial)
+endif()
