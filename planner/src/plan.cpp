@@ -212,6 +212,20 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
   options.margin = 0.5 * world.field.resolution();
   const VerifyOptions verify_options = MakeVerifyOptions(scenario);
 
+  // The goal.
+  const Eigen::Vector3d goal = scenario.goal.p_WA;
+  if (!world.workspace.Contains(goal)) {
+    return Refuse(PlanStatus::kGoalOutsideWorkspace,
+                  "UAV goal " + Format(goal) + " outside the workspace " +
+                      Format(world.workspace.min) + ".." + Format(world.workspace.max));
+  }
+  const double goal_clearance = maps::ExactPointClearance(world.obstacles, goal, 2.0);
+  if (goal_clearance < options.uav_clearance) {
+    return Refuse(PlanStatus::kGoalInCollision,
+                  "UAV goal " + Format(goal) + " is " + Format(goal_clearance) +
+                      " m from the obstacles, below the UAV clearance " +
+                      Format(options.uav_clearance) + " m");
+  }
   // The start.
   const Eigen::Vector2d start_xy = scenario.start.p_WG_xy;
   FeasibilityChecker exact_margin_checker(world, [&] {
@@ -242,20 +256,6 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
                   "start: " + StateProblem(start_check, options));
   }
 
-  // The goal.
-  const Eigen::Vector3d goal = scenario.goal.p_WA;
-  if (!world.workspace.Contains(goal)) {
-    return Refuse(PlanStatus::kGoalOutsideWorkspace,
-                  "UAV goal " + Format(goal) + " outside the workspace " +
-                      Format(world.workspace.min) + ".." + Format(world.workspace.max));
-  }
-  const double goal_clearance = maps::ExactPointClearance(world.obstacles, goal, 2.0);
-  if (goal_clearance < options.uav_clearance) {
-    return Refuse(PlanStatus::kGoalInCollision,
-                  "UAV goal " + Format(goal) + " is " + Format(goal_clearance) +
-                      " m from the obstacles, below the UAV clearance " +
-                      Format(options.uav_clearance) + " m");
-  }
   // Plan with the margin unless the start or the goal leaves no room for it.
   if (FeasibilityChecker(world, options).CheckState(start_xy, start_uav).status !=
           StateStatus::kValid ||
