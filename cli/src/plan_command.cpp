@@ -23,6 +23,8 @@
 #include "marsupial/mission/scenario_io.hpp"
 #include "marsupial/planner/plan.hpp"
 
+#include "run_files.hpp"
+
 namespace marsupial::cli {
 namespace {
 
@@ -63,62 +65,6 @@ maps::World LoadScenarioWorld(const Scenario& scenario) {
                          std::move(traversability),
                          workspace,
                          options);
-}
-
-Mission ToMission(const planner::PlanResult& result) {
-  Mission mission;
-  for (const planner::PlannedWaypoint& w : result.waypoints) {
-    mission.waypoints.push_back({.p_WG = w.p_WG,
-                                 .yaw_WG = w.yaw_WG,
-                                 .p_WA = w.p_WA,
-                                 .tether_length = w.tether_length,
-                                 .time_s = w.time_s});
-  }
-  return mission;
-}
-
-nlohmann::json FiguresJson(const planner::PathFigures& f) {
-  return {{"ugv_path_length_m", f.ugv_length},
-          {"uav_path_length_m", f.uav_length},
-          {"duration_s", f.duration_s},
-          {"turning_angle_rad", f.turning_angle},
-          {"tether_length_min_m", f.min_tether_length},
-          {"tether_length_max_m", f.max_tether_length},
-          {"min_clearance_uav_m", f.clearance.uav},
-          {"min_clearance_ugv_m", f.clearance.ugv},
-          {"min_clearance_tether_m", f.clearance.tether},
-          {"violations", f.violations}};
-}
-
-nlohmann::json PlanJson(const Scenario& scenario,
-                        const planner::PlanResult& r,
-                        double world_build_s) {
-  const bool solved = r.status == planner::PlanStatus::kSolved;
-  nlohmann::json j = {
-      {"status", planner::ToString(r.status)},
-      {"reason", r.reason},
-      {"planner", std::string(EnumName(scenario.planner.planner))},
-      {"seed", scenario.seed},
-      {"time_to_first_solution_s", r.time_to_first_solution_s},
-      {"planning_time_s", r.planning_time_s},
-      {"optimization_time_s", r.optimization_time_s},
-      {"world_build_time_s", world_build_s},
-      {"iterations", r.iterations},
-      {"waypoints", r.waypoints.size()},
-      {"unknown_fraction", r.unknown_fraction},
-      {"optimized", r.optimized},
-      {"optimized_kept", r.optimized_kept},
-      {"optimization_note", r.optimization_note},
-  };
-  if (solved || r.status == planner::PlanStatus::kVerificationFailed) {
-    j["before_optimization"] = FiguresJson(r.before);
-    j["after_optimization"] = FiguresJson(r.after);
-    const planner::PathFigures& out = r.optimized_kept ? r.after : r.before;
-    j["ugv_path_length_m"] = out.ugv_length;
-    j["uav_path_length_m"] = out.uav_length;
-    j["tether_length_range_m"] = {out.min_tether_length, out.max_tether_length};
-  }
-  return j;
 }
 
 struct PlanFlags {

@@ -27,6 +27,8 @@
 #include "marsupial/sim/model.hpp"
 #include "marsupial/sim/simulation.hpp"
 
+#include "run_files.hpp"
+
 namespace marsupial::cli {
 namespace {
 
@@ -134,49 +136,6 @@ maps::World LoadWorld(const Scenario& scenario) {
   return maps::MakeFlatWorld({scenario.workspace.min, scenario.workspace.max}, 0.05, options);
 }
 
-Mission ToMission(const planner::PlanResult& result) {
-  Mission mission;
-  for (const planner::PlannedWaypoint& w : result.waypoints) {
-    mission.waypoints.push_back({.p_WG = w.p_WG,
-                                 .yaw_WG = w.yaw_WG,
-                                 .p_WA = w.p_WA,
-                                 .tether_length = w.tether_length,
-                                 .time_s = w.time_s});
-  }
-  return mission;
-}
-
-nlohmann::ordered_json PlanJson(const Scenario& scenario,
-                                const planner::PlanResult& r,
-                                double world_build_s) {
-  const planner::PathFigures& out = r.optimized_kept ? r.after : r.before;
-  nlohmann::ordered_json j = {
-      {"status", planner::ToString(r.status)},
-      {"reason", r.reason},
-      {"planner", std::string(EnumName(scenario.planner.planner))},
-      {"seed", scenario.seed},
-      {"time_to_first_solution_s", r.time_to_first_solution_s},
-      {"planning_time_s", r.planning_time_s},
-      {"optimization_time_s", r.optimization_time_s},
-      {"world_build_time_s", world_build_s},
-      {"iterations", r.iterations},
-      {"waypoints", r.waypoints.size()},
-      {"unknown_fraction", r.unknown_fraction},
-      {"optimized", r.optimized},
-      {"optimized_kept", r.optimized_kept},
-      {"optimization_note", r.optimization_note},
-  };
-  if (!r.waypoints.empty()) {
-    j["ugv_path_length_m"] = out.ugv_length;
-    j["uav_path_length_m"] = out.uav_length;
-    j["tether_length_range_m"] = {out.min_tether_length, out.max_tether_length};
-    j["min_clearance_uav_m"] = out.clearance.uav;
-    j["min_clearance_ugv_m"] = out.clearance.ugv;
-    j["min_clearance_tether_m"] = out.clearance.tether;
-  }
-  return j;
-}
-
 // Leaves metrics.json and report.html naming the stage that failed.
 ExitCode Fail(const std::filesystem::path& dir,
               eval::RunStage stage,
@@ -266,20 +225,8 @@ ExitCode RunAll(const RunFlags& flags) {
     recorder.Flush();
   }
   progress.Done();
-  const nlohmann::ordered_json summary_json = {
-      {"status", std::string(sim::SimStatusName(summary.status))},
-      {"message", summary.message},
-      {"sim_time", summary.sim_time_s},
-      {"wall_time", summary.wall_time_s},
-      {"real_time_factor", summary.real_time_factor},
-      {"targets_reached", summary.targets_reached},
-      {"targets_missed", summary.targets_missed},
-      {"targets_total", summary.targets_total},
-      {"backend", std::string(EnumName(summary.backend))},
-      {"step", summary.step_s},
-      {"steps", summary.steps},
-      {"winch_mode", std::string(EnumName(scenario.sim.winch_mode))},
-  };
+  const nlohmann::ordered_json summary_json = SummaryJson(summary, scenario.sim.winch_mode);
+
   WriteFileAtomically(dir / "summary.json", summary_json.dump(2) + "\n");
   progress.Stage(fmt::format("simulated {:.1f} s in {:.1f} s: {}, {} of {} targets",
                              summary.sim_time_s,

@@ -24,6 +24,8 @@
 #include "marsupial/sim/model.hpp"
 #include "marsupial/sim/simulation.hpp"
 
+#include "run_files.hpp"
+
 namespace marsupial::cli {
 namespace {
 
@@ -113,20 +115,8 @@ ExitCode RunSimulate(const SimulateFlags& flags) {
   const sim::SimSummary summary = sim::Simulate(model, mission, std::move(options), &recorder);
   if (command_fd >= 0) close(command_fd);
 
-  nlohmann::ordered_json json = {
-      {"status", std::string(sim::SimStatusName(summary.status))},
-      {"message", summary.message},
-      {"sim_time", summary.sim_time_s},
-      {"wall_time", summary.wall_time_s},
-      {"real_time_factor", summary.real_time_factor},
-      {"targets_reached", summary.targets_reached},
-      {"targets_missed", summary.targets_missed},
-      {"targets_total", summary.targets_total},
-      {"backend", std::string(EnumName(summary.backend))},
-      {"step", summary.step_s},
-      {"steps", summary.steps},
-      {"winch_mode", std::string(EnumName(scenario.sim.winch_mode))},
-  };
+  const nlohmann::ordered_json json = SummaryJson(summary, scenario.sim.winch_mode);
+
   WriteFileAtomically(dir / "summary.json", json.dump(2) + "\n");
   std::cout << fmt::format(
       "{}: {} of {} targets reached, {:.1f} s simulated in {:.1f} s (real-time factor {:.2f}), "
