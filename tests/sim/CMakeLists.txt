@@ -17,8 +17,10 @@ marsupial_test(sim_simulation_test
   DEPS marsupial::sim
   LABEL unit)
 
+# Whole missions of the paper and the theatre (needs ../shared/data; minutes of CPU):
+# `ctest --preset dev -L acceptance`.
 marsupial_test(sim_missions_test
   SOURCES missions_test.cpp
   DEPS marsupial::sim
-  LABEL long
+  LABEL acceptance
   TIMEOUT 3000)
