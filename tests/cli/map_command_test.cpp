@@ -9,30 +9,15 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
 #include "marsupial/maps/occupancy_map.hpp"
 
+#include "run_marsupial.hpp"
+
 namespace {
 
-struct ProcessResult {
-  int status = -1;
-  std::string out;  // stdout, with stderr appended when requested
-};
-
-ProcessResult RunMarsupial(const std::string& arguments, bool with_stderr = false) {
-  const std::string command = std::string(MARSUPIAL_BINARY_DIR "/cli/marsupial ") + arguments +
-                              (with_stderr ? " 2>&1" : " 2>/dev/null");
-  ProcessResult run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-  const int raw = pclose(pipe);
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return run;
-}
+using marsupial::testing::ProcessResult;
+using marsupial::testing::RunMarsupial;
 
 std::filesystem::path Scratch() {
   const auto dir = std::filesystem::path(MARSUPIAL_BINARY_DIR) / "test_scratch" / "cli_map";

@@ -1,0 +1,32 @@
+// RunMarsupial: runs the built `marsupial` executable and captures its output and exit status.
+#pragma once
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+#include <sys/wait.h>
+
+namespace marsupial::testing {
+
+struct ProcessResult {
+  int status = -1;
+  std::string out;  // stdout, with stderr appended when requested
+};
+
+// Runs the built executable with `arguments`; stderr is captured into `out` or dropped.
+inline ProcessResult RunMarsupial(const std::string& arguments, bool with_stderr = false) {
+  const std::string command = std::string(MARSUPIAL_BINARY_DIR "/cli/marsupial ") + arguments +
+                              (with_stderr ? " 2>&1" : " 2>/dev/null");
+  ProcessResult run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
+  const int raw = pclose(pipe);
+  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return run;
+}
+
+}  // namespace marsupial::testing
