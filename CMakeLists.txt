@@ -25,8 +25,9 @@ if(MARSUPIAL_CCACHE)
 endif()
 
 if(MARSUPIAL_SANITIZE)
+  # GCC's flow analysis gives false maybe-uninitialized warnings on instrumented code.
   add_compile_options(-fsanitize=${MARSUPIAL_SANITIZE} -fno-omit-frame-pointer
-                      -fno-sanitize-recover=all)
+                      -fno-sanitize-recover=all -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=${MARSUPIAL_SANITIZE})
 endif()
 
