@@ -25,9 +25,8 @@ if(MARSUPIAL_CCACHE)
 endif()
 
 if(MARSUPIAL_SANITIZE)
-  # GCC's flow analysis gives false maybe-uninitialized warnings on instrumented code.
   add_compile_options(-fsanitize=${MARSUPIAL_SANITIZE} -fno-omit-frame-pointer
-                      -fno-sanitize-recover=all -Wno-maybe-uninitialized)
+                      -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${MARSUPIAL_SANITIZE})
 endif()
 
