@@ -141,6 +141,9 @@ class OneCommand final : public CommandSource {
   bool sent_ = false;
 };
 
+// GCC 12 with sanitizers reports moving the empty optional uav_start as maybe-uninitialized.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 TEST(Simulation, LiveCommandSendsTheUavToItsPointBeforeTheMissionGoesOn) {
   const Model model = ShortModel(WinchMode::kRtta);
   OneCommand commands;
@@ -151,6 +154,7 @@ TEST(Simulation, LiveCommandSendsTheUavToItsPointBeforeTheMissionGoesOn) {
   EXPECT_NE(t.events.find("command_received"), std::string::npos);
   EXPECT_NE(t.events.find("live_target_reached"), std::string::npos) << t.events;
 }
+#pragma GCC diagnostic pop
 
 TEST(ParseLiveCommand, ReadsAnySubsetAndRejectsBadValues) {
   const LiveCommand c = ParseLiveCommand(R"({"ugv":[1,2],"tether":3.5})", "stdin", 4);
