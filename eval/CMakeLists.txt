@@ -24,6 +24,7 @@ marsupial_module(eval
     src/evaluate.cpp
     src/metrics.cpp
     src/metrics_json.cpp
+    src/paper_tables.cpp
     src/report.cpp
     src/report_data.cpp
     src/run_folder.cpp

@@ -3,6 +3,7 @@ marsupial_test(eval_statistics_test SOURCES statistics_test.cpp DEPS marsupial::
 marsupial_test(eval_metrics_test SOURCES metrics_test.cpp DEPS marsupial::eval LABEL unit)
 marsupial_test(eval_run_folder_test SOURCES run_folder_test.cpp DEPS marsupial::eval LABEL unit)
 marsupial_test(eval_tether_shape_test SOURCES tether_shape_test.cpp DEPS marsupial::eval LABEL unit)
+marsupial_test(eval_paper_tables_test SOURCES paper_tables_test.cpp DEPS marsupial::eval LABEL unit)
 
 # report.html of a whole run opened in headless Chromium (Debian chromium, from scripts/setup).
 if(TARGET marsupial)

@@ -1,0 +1,101 @@
+// Tests of `marsupial evaluate`: a simulated run re-evaluated, beside the paper, and bad input.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "run_marsupial.hpp"
+
+namespace {
+
+using marsupial::testing::ProcessResult;
+using marsupial::testing::RunMarsupial;
+
+std::filesystem::path Scratch() {
+  const auto dir = std::filesystem::path(MARSUPIAL_BINARY_DIR) / "test_scratch" / "cli_evaluate";
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// A short mission on flat ground: take off, climb to 2 m, move 1 m sideways.
+std::filesystem::path ShortMission() {
+  const auto path = Scratch() / "short.yaml";
+  std::ofstream out(path);
+  out << R"(marsupial_ugv:
+  poses0: {pose: {position: {x: 0, y: 0, z: 0}, orientation: {x: 0, y: 0, z: 0, w: 1}}}
+  poses1: {pose: {position: {x: 0, y: 0, z: 0}, orientation: {x: 0, y: 0, z: 0, w: 1}}}
+  size: 2
+marsupial_uav:
+  poses0: {pose: {position: {x: 0.3, y: 0, z: 2.0}}}
+  poses1: {pose: {position: {x: 0.3, y: 1.0, z: 2.0}}}
+  size: 2
+tether:
+  length0: {length: 1.0}
+  length1: {length: 1.5}
+  size: 2
+)";
+  return path;
+}
+
+// One simulated run folder shared by the tests.
+const std::filesystem::path& SimulatedRun() {
+  static const std::filesystem::path dir = [] {
+    const auto d = Scratch() / "run";
+    std::filesystem::remove_all(d);
+    const ProcessResult run =
+        RunMarsupial("simulate " + ShortMission().string() + " -o " + d.string(), true);
+    EXPECT_EQ(run.status, 0) << run.out;
+    return d;
+  }();
+  return dir;
+}
+
+TEST(EvaluateCommand, RewritesMetricsFromTheRunFolder) {
+  const auto& dir = SimulatedRun();
+  std::filesystem::remove(dir / "metrics.json");
+  std::filesystem::remove(dir / "report.html");
+  const ProcessResult run = RunMarsupial("evaluate " + dir.string() + " --format json");
+  ASSERT_EQ(run.status, 0) << run.out;
+  const nlohmann::json json = nlohmann::json::parse(run.out);
+  EXPECT_FALSE(json.contains("paper_reference"));
+  EXPECT_TRUE(json.contains("paper"));  // this run's own Table 4 figures
+  EXPECT_TRUE(std::filesystem::exists(dir / "metrics.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "report.html"));
+}
+
+TEST(EvaluateCommand, PaperRowSitsBesideTheRunsFigures) {
+  const ProcessResult text =
+      RunMarsupial("evaluate " + SimulatedRun().string() + " --paper scenario2");
+  ASSERT_EQ(text.status, 0) << text.out;
+  EXPECT_NE(text.out.find("beside the paper: scenario2"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("765.0"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("49.99"), std::string::npos) << text.out;
+
+  const ProcessResult json =
+      RunMarsupial("evaluate " + SimulatedRun().string() + " --paper teatro_ptr --format json");
+  ASSERT_EQ(json.status, 0) << json.out;
+  const nlohmann::json parsed = nlohmann::json::parse(json.out);
+  EXPECT_EQ(parsed.at("paper_reference").at("row"), "teatro_ptr");
+  EXPECT_DOUBLE_EQ(parsed.at("paper_reference").at("figures").at("tether_released_m").get<double>(),
+                   19.57);
+}
+
+TEST(EvaluateCommand, UnknownPaperRowIsOneLineAndStatusTwo) {
+  const ProcessResult run =
+      RunMarsupial("evaluate " + SimulatedRun().string() + " --paper scenario9", true);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1) << run.out;
+  EXPECT_NE(run.out.find("--paper = scenario9: must be one of scenario1|"), std::string::npos)
+      << run.out;
+}
+
+TEST(EvaluateCommand, MissingFolderIsStatusTwo) {
+  const ProcessResult run = RunMarsupial("evaluate " + (Scratch() / "absent").string(), true);
+  EXPECT_EQ(run.status, 2) << run.out;
+  EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1) << run.out;
+}
+
+}  // namespace
