@@ -23,3 +23,9 @@ marsupial_test(cli_simulate_command_test
   DEPS nlohmann_json::nlohmann_json Eigen3::Eigen
   LABEL unit)
 add_dependencies(cli_simulate_command_test marsupial)
+
+marsupial_test(cli_run_command_test
+  SOURCES run_command_test.cpp
+  DEPS nlohmann_json::nlohmann_json
+  LABEL unit)
+add_dependencies(cli_run_command_test marsupial)

@@ -1,0 +1,118 @@
+// Tests of `marsupial run`: a whole run on flat ground, a refused plan, and bad input.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "run_marsupial.hpp"
+
+namespace {
+
+using marsupial::testing::ProcessResult;
+using marsupial::testing::RunMarsupial;
+
+std::filesystem::path Scratch() {
+  const auto dir = std::filesystem::path(MARSUPIAL_BINARY_DIR) / "test_scratch" / "cli_run";
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// Flat ground in a small box; the UAV flies from the platform to `goal`.
+std::filesystem::path FlatScenario(const std::string& name, const std::string& goal) {
+  const auto path = Scratch() / (name + ".yaml");
+  std::ofstream out(path);
+  out << "workspace: {min: [-1, -2, 0], max: [4, 2, 3.5]}\n"
+      << "start: {ugv_position: [0, 0], ugv_yaw: 0}\n"
+      << "goal: {uav_position: " << goal << ", tolerance: 0.15}\n"
+      << "planner: {stop_rule: iterations, iterations: 300}\n"
+      << "seed: 3\n";
+  return path;
+}
+
+nlohmann::json ReadJson(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+int LineCount(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(RunCommand, PlansSimulatesAndReportsOnFlatGround) {
+  const auto dir = Scratch() / "flat";
+  std::filesystem::remove_all(dir);
+  const ProcessResult run = RunMarsupial(
+      "run " + FlatScenario("flat", "[2.5, 0.5, 2.0]").string() + " -o " + dir.string(), true);
+  ASSERT_EQ(run.status, 0) << run.out;
+  for (const char* file : {"config.yaml",
+                           "plan.yaml",
+                           "plan.json",
+                           "mission.yaml",
+                           "summary.json",
+                           "uav.csv",
+                           "ugv.csv",
+                           "tether.csv",
+                           "events.csv",
+                           "metrics.json",
+                           "report.html"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / file)) << file;
+  }
+  const nlohmann::json metrics = ReadJson(dir / "metrics.json");
+  EXPECT_TRUE(metrics.at("ok").get<bool>());
+  EXPECT_TRUE(metrics.at("failed_stage").is_null());
+  const nlohmann::json& targets = metrics.at("paper").at("targets");
+  EXPECT_GE(targets.at("total").get<int>(), 2);
+  EXPECT_EQ(targets.at("reached"), targets.at("total"));
+  EXPECT_EQ(ReadJson(dir / "plan.json").at("status"), "solved");
+  EXPECT_NE(run.out.find("run folder: "), std::string::npos) << run.out;
+}
+
+TEST(RunCommand, RefusedPlanLeavesThePlanStageAndItsReason) {
+  const auto dir = Scratch() / "refused";
+  std::filesystem::remove_all(dir);
+  const ProcessResult run = RunMarsupial(
+      "run " + FlatScenario("refused", "[9, 0, 2]").string() + " -o " + dir.string(), true);
+  EXPECT_EQ(run.status, 1) << run.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "config.yaml"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "plan.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "report.html"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "uav.csv"));
+  const nlohmann::json metrics = ReadJson(dir / "metrics.json");
+  EXPECT_FALSE(metrics.at("ok").get<bool>());
+  EXPECT_EQ(metrics.at("failed_stage"), "plan");
+  EXPECT_NE(metrics.at("reason").get<std::string>().find("workspace"), std::string::npos)
+      << metrics.dump();
+}
+
+TEST(RunCommand, UnknownWorldIsOneLineAndStatusTwo) {
+  const ProcessResult run =
+      RunMarsupial("run --world nowhere -o " + (Scratch() / "none").string(), true);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(LineCount(run.out), 1) << run.out;
+  EXPECT_NE(run.out.find("--world = nowhere: must be one of"), std::string::npos) << run.out;
+  EXPECT_FALSE(std::filesystem::exists(Scratch() / "none"));
+}
+
+TEST(RunCommand, ScenarioAndWorldTogetherAreRefused) {
+  const ProcessResult run = RunMarsupial(
+      "run " + FlatScenario("both", "[2, 0, 2]").string() + " --world open_field", true);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(LineCount(run.out), 1) << run.out;
+}
+
+TEST(RunCommand, BadScenarioFieldNamesFileFieldAndRule) {
+  const auto path = Scratch() / "bad.yaml";
+  std::ofstream(path) << "goal: {uav_position: [2, 0, 2], tolerance: -1}\n";
+  const ProcessResult run =
+      RunMarsupial("run " + path.string() + " -o " + (Scratch() / "bad_run").string(), true);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(LineCount(run.out), 1) << run.out;
+  EXPECT_NE(run.out.find("bad.yaml"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("tolerance"), std::string::npos) << run.out;
+  EXPECT_FALSE(std::filesystem::exists(Scratch() / "bad_run"));
+}
+
+}  // namespace
