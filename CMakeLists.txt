@@ -28,6 +28,9 @@ if(MARSUPIAL_SANITIZE)
   add_compile_options(-fsanitize=${MARSUPIAL_SANITIZE} -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${MARSUPIAL_SANITIZE})
+  # Eigen picks a different allocator under AddressSanitizer; matrices allocated inside the
+  # uninstrumented libceres are then freed by the wrong one. glibc's malloc is aligned enough.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 include(cmake/marsupial.cmake)
