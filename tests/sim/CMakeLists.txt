@@ -12,15 +12,27 @@ marsupial_test(sim_exact_chain_test
   DEPS marsupial::sim PkgConfig::ODE
   LABEL unit)
 
+marsupial_test(sim_exact_tether_test
+  SOURCES exact_tether_test.cpp
+  DEPS marsupial::sim
+  LABEL unit)
+target_include_directories(sim_exact_tether_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
+
 marsupial_test(sim_simulation_test
   SOURCES simulation_test.cpp
   DEPS marsupial::sim
   LABEL unit)
 
-# Whole missions of the paper and the theatre (needs ../shared/data; minutes of CPU):
-# `ctest --preset dev -L acceptance`.
+# The paper's scenarios and the theatre mission (needs ../shared/data): the `long` test flies
+# shortened missions on the ode backend; the `acceptance` test flies them whole (about an hour of
+# CPU): `ctest --preset dev -L acceptance`.
 marsupial_test(sim_missions_test
   SOURCES missions_test.cpp
   DEPS marsupial::sim
-  LABEL acceptance
-  TIMEOUT 3000)
+  LABEL long
+  TIMEOUT 1200)
+add_test(NAME sim_missions_full_test COMMAND sim_missions_test)
+set_tests_properties(sim_missions_full_test PROPERTIES
+  LABELS acceptance
+  TIMEOUT 10800
+  ENVIRONMENT MARSUPIAL_FULL_MISSIONS=1)

@@ -12,6 +12,7 @@
 
 #include "../contact_geometry.hpp"
 #include "../tether_physics.hpp"
+#include "chain_contacts.hpp"
 
 namespace marsupial::sim {
 namespace {
@@ -19,6 +20,10 @@ namespace {
 // Elements within this of an obstacle get a (speculative) contact [m].
 constexpr double kContactMargin = 0.02;
 constexpr double kMaxSpeed = 200.0;  // [m/s] faster is divergence.
+// The chain's length drifts back to the winch's with this time constant [s], at most this fast
+// [m/s].
+constexpr double kLengthTimeConstant = 0.5;
+constexpr double kMaxLengthCorrection = 0.05;
 
 Eigen::Vector3d ToEigen(const dReal* v) { return {v[0], v[1], v[2]}; }
 
@@ -33,27 +38,6 @@ Eigen::Matrix3d Skew(const Eigen::Vector3d& x) {
   Eigen::Matrix3d s;
   s << 0.0, -x.z(), x.y(), x.z(), 0.0, -x.x(), -x.y(), x.x(), 0.0;
   return s;
-}
-
-// Closest points of the segment [a, b] and an axis-aligned cube, by alternating projections.
-void SegmentBoxClosest(const Eigen::Vector3d& a,
-                       const Eigen::Vector3d& b,
-                       const ContactBox& box,
-                       Eigen::Vector3d* on_segment,
-                       Eigen::Vector3d* on_box) {
-  const Eigen::Vector3d lo = box.centre.array() - 0.5 * box.size;
-  const Eigen::Vector3d hi = box.centre.array() + 0.5 * box.size;
-  const Eigen::Vector3d d = b - a;
-  const double dd = std::max(d.squaredNorm(), 1e-300);
-  Eigen::Vector3d p = 0.5 * (a + b);
-  Eigen::Vector3d q = p.cwiseMax(lo).cwiseMin(hi);
-  for (int it = 0; it < 8; ++it) {
-    const double t = std::clamp((q - a).dot(d) / dd, 0.0, 1.0);
-    p = a + t * d;
-    q = p.cwiseMax(lo).cwiseMin(hi);
-  }
-  *on_segment = p;
-  *on_box = q;
 }
 
 class ExactTether final : public TetherPhysics {
@@ -72,7 +56,6 @@ class ExactTether final : public TetherPhysics {
 
  private:
   ChainEnd EndOf(const TetherAnchor& anchor, bool free) const;
-  void FindContacts();
 
   const Model* model_ = nullptr;
   dWorldID world_ = nullptr;
@@ -136,54 +119,6 @@ ChainEnd ExactTether::EndOf(const TetherAnchor& anchor, bool free) const {
   return end;
 }
 
-void ExactTether::FindContacts() {
-  chain_contacts_.clear();
-  if (contacts_ == nullptr) return;
-  const ExactChain& chain = *chain_;
-  const int n = chain.size();
-  const double radius = model_->tether.radius;
-  caches_.resize(n);
-  for (int from_b = 0; from_b < n; ++from_b) {
-    const int i = n - 1 - from_b;
-    const Eigen::Vector3d c = chain.center(i);
-    const Eigen::Vector3d u = chain.axis(i);
-    const double half = 0.5 * chain.element_length(i);
-    const Eigen::Vector3d a = c - half * u;
-    const Eigen::Vector3d b = c + half * u;
-    if (const auto plane = contacts_->plane_z()) {
-      for (const double s : {-half, half}) {
-        const double gap = (c + s * u).z() - radius - *plane;
-        if (gap < kContactMargin) {
-          chain_contacts_.push_back({from_b, s, Eigen::Vector3d::UnitZ(), gap});
-        }
-      }
-    }
-    if (!contacts_->has_map()) continue;
-    contacts_->BoxesNear(a, b, radius, kContactMargin, &caches_[from_b], &boxes_);
-    for (const ContactBox& box : boxes_) {
-      Eigen::Vector3d p;
-      Eigen::Vector3d q;
-      SegmentBoxClosest(a, b, box, &p, &q);
-      Eigen::Vector3d normal = p - q;
-      double gap = normal.norm() - radius;
-      if (normal.norm() > 1e-12) {
-        normal.normalize();
-      } else {
-        // The axis is inside the cube: out through the nearest face.
-        const Eigen::Vector3d rel = p - box.centre;
-        int axis = 0;
-        rel.cwiseAbs().maxCoeff(&axis);
-        normal = Eigen::Vector3d::Zero();
-        normal[axis] = rel[axis] >= 0.0 ? 1.0 : -1.0;
-        gap = -(0.5 * box.size - std::abs(rel[axis])) - radius;
-      }
-      if (gap < kContactMargin) {
-        chain_contacts_.push_back({from_b, (p - c).dot(u), normal, gap});
-      }
-    }
-  }
-}
-
 void ExactTether::Step(double dt) {
   // Ends: the outlet moves with the (kinematic) UGV; the UAV is free unless joined to something.
   const bool uav_free = dBodyGetNumJoints(uav_.body) == 0 && !dBodyIsKinematic(uav_.body);
@@ -193,11 +128,24 @@ void ExactTether::Step(double dt) {
   double target = std::clamp(target_length_, 0.0, layout_length);
   // A winch cannot reel in past taut against an end that cannot move.
   if (!uav_free) target = std::max(target, (uav.p_W - drum.p_W).norm() + 1e-3);
-  // The winch's rate: a merge that drops a kink near the outlet shortens the chain a little
-  // without the winch turning.
-  const double payout = (target - winch_length_) / dt;
+  // The winch's rate, plus a slow, bounded correction of what the chain has drifted from the
+  // winch's length (a merge at the outlet drops the kink it removes): the chain's length
+  // follows the winch's without a jump.
+  const double drift = winch_length_ - chain_->length();
+  const double correction =
+      std::clamp(drift / kLengthTimeConstant, -kMaxLengthCorrection, kMaxLengthCorrection);
+  const double payout = (target - winch_length_) / dt + correction;
   winch_length_ = target;
-  FindContacts();
+  chain_contacts_.clear();
+  if (contacts_ != nullptr) {
+    FindChainContacts(*chain_,
+                      *contacts_,
+                      model_->tether.radius,
+                      kContactMargin,
+                      &caches_,
+                      &boxes_,
+                      &chain_contacts_);
+  }
   const ChainStepResult r =
       chain_->Step(dt, drum, uav, payout, chain_contacts_, model_->tether.friction);
   contact_count_ = r.contacts;
@@ -255,6 +203,119 @@ void ExactTether::HangingJoints(std::vector<TetherJointState>* joints) const {
 }
 
 }  // namespace
+
+void SegmentBoxClosest(const Eigen::Vector3d& a,
+                       const Eigen::Vector3d& b,
+                       const ContactBox& box,
+                       Eigen::Vector3d* on_segment,
+                       Eigen::Vector3d* on_box) {
+  // The squared distance of a + t (b - a) to the cube is convex and piecewise quadratic in t,
+  // with breaks where a coordinate enters or leaves the cube's slab: minimise it exactly on
+  // each piece.
+  const Eigen::Vector3d lo = box.centre.array() - 0.5 * box.size;
+  const Eigen::Vector3d hi = box.centre.array() + 0.5 * box.size;
+  const Eigen::Vector3d d = b - a;
+  double breaks[8];
+  int count = 0;
+  breaks[count++] = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(d[k]) < 1e-300) continue;
+    for (const double bound : {lo[k], hi[k]}) {
+      const double t = (bound - a[k]) / d[k];
+      if (t > 0.0 && t < 1.0) breaks[count++] = t;
+    }
+  }
+  breaks[count++] = 1.0;
+  for (int i = 1; i < count; ++i) {
+    for (int j = i; j > 0 && breaks[j - 1] > breaks[j]; --j) std::swap(breaks[j - 1], breaks[j]);
+  }
+  auto squared = [&](double t) {
+    const Eigen::Vector3d p = a + t * d;
+    return (p - p.cwiseMax(lo).cwiseMin(hi)).squaredNorm();
+  };
+  double best_t = 0.0;
+  double best = squared(0.0);
+  for (int piece = 0; piece + 1 < count; ++piece) {
+    const double t0 = breaks[piece];
+    const double t1 = breaks[piece + 1];
+    // On this piece each coordinate is either inside its slab or beyond one face.
+    const Eigen::Vector3d mid = a + 0.5 * (t0 + t1) * d;
+    double quadratic = 0.0;
+    double linear = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      double face = 0.0;
+      if (mid[k] < lo[k]) {
+        face = lo[k];
+      } else if (mid[k] > hi[k]) {
+        face = hi[k];
+      } else {
+        continue;
+      }
+      quadratic += d[k] * d[k];
+      linear += d[k] * (a[k] - face);
+    }
+    double t = t1;
+    if (quadratic > 0.0) t = std::clamp(-linear / quadratic, t0, t1);
+    const double value = squared(t);
+    if (value < best) {
+      best = value;
+      best_t = t;
+    }
+  }
+  *on_segment = a + best_t * d;
+  *on_box = on_segment->cwiseMax(lo).cwiseMin(hi);
+}
+
+void FindChainContacts(const ExactChain& chain,
+                       const ContactGeometry& geometry,
+                       double radius,
+                       double margin,
+                       std::vector<ContactCache>* caches,
+                       std::vector<ContactBox>* boxes,
+                       std::vector<ChainContact>* contacts) {
+  contacts->clear();
+  const int n = chain.size();
+  caches->resize(n);
+  for (int from_b = 0; from_b < n; ++from_b) {
+    const int i = n - 1 - from_b;
+    const Eigen::Vector3d c = chain.center(i);
+    const Eigen::Vector3d u = chain.axis(i);
+    const double half = 0.5 * chain.element_length(i);
+    const Eigen::Vector3d a = c - half * u;
+    const Eigen::Vector3d b = c + half * u;
+    if (const auto plane = geometry.plane_z()) {
+      for (const double s : {-half, half}) {
+        const double gap = (c + s * u).z() - radius - *plane;
+        if (gap < margin) {
+          contacts->push_back({from_b, s, Eigen::Vector3d::UnitZ(), gap});
+        }
+      }
+    }
+    if (!geometry.has_map()) continue;
+    geometry.BoxesNear(a, b, radius, margin, &(*caches)[from_b], boxes);
+    for (const ContactBox& box : *boxes) {
+      Eigen::Vector3d p;
+      Eigen::Vector3d q;
+      SegmentBoxClosest(a, b, box, &p, &q);
+      Eigen::Vector3d normal = p - q;
+      double gap = normal.norm() - radius;
+      if (normal.norm() > 1e-12) {
+        normal.normalize();
+      } else {
+        // The axis is inside the cube: out through the nearest face.
+        const Eigen::Vector3d rel = p - box.centre;
+        int axis = 0;
+        rel.cwiseAbs().maxCoeff(&axis);
+        normal = Eigen::Vector3d::Zero();
+        normal[axis] = rel[axis] >= 0.0 ? 1.0 : -1.0;
+        gap = -(0.5 * box.size - std::abs(rel[axis])) - radius;
+      }
+      if (gap < margin) {
+        contacts->push_back({from_b, (p - c).dot(u), normal, gap});
+      }
+    }
+  }
+}
 
 std::unique_ptr<TetherPhysics> MakeExactTether(const TetherInit& init) {
   return std::make_unique<ExactTether>(init);
