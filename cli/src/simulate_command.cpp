@@ -107,7 +107,8 @@ ExitCode RunSimulate(const SimulateFlags& flags) {
   if (flags.commands == "-") {
     commands = std::make_unique<sim::FdCommandSource>(STDIN_FILENO, "stdin");
   } else if (!flags.commands.empty()) {
-    command_fd = open(flags.commands.c_str(), O_RDONLY | O_NONBLOCK);
+    // Read-write, so the pipe never reads as closed: writers may come and go during the run.
+    command_fd = open(flags.commands.c_str(), O_RDWR | O_NONBLOCK);
     if (command_fd < 0) throw InputError("--commands", flags.commands, "cannot be opened");
     commands = std::make_unique<sim::FdCommandSource>(command_fd, flags.commands);
   }
