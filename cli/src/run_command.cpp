@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -65,6 +66,26 @@ class Progress {
 
  private:
   bool enabled_;
+};
+
+// While alive, redraws "<what>: <elapsed> s<suffix>" four times a second on a terminal.
+class ElapsedTicker {
+ public:
+  ElapsedTicker(const Progress& progress, std::string what, std::string suffix) {
+    if (!progress.enabled()) return;
+    thread_ = std::jthread([&progress, what = std::move(what), suffix = std::move(suffix)](
+                               const std::stop_token& stop) {
+      const auto start = Clock::now();
+      while (!stop.stop_requested()) {
+        progress.Line(fmt::format("{}: {:.1f} s{}", what, Seconds(start), suffix));
+        std::this_thread::sleep_for(std::chrono::milliseconds(250));
+      }
+      progress.Done();
+    });
+  }
+
+ private:
+  std::jthread thread_;
 };
 
 // Passes rows on to the CSV files and shows simulated time against the mission's length.
@@ -182,15 +203,24 @@ ExitCode RunAll(const RunFlags& flags) {
   SaveScenario(dir / "config.yaml", scenario);
 
   // Plan.
-  progress.Stage(fmt::format("loading the world ({})",
-                             scenario.map.path.empty() ? "flat ground" : scenario.map.path));
   const auto t_world = Clock::now();
-  const maps::World world = LoadWorld(scenario);
+  const maps::World world = [&] {
+    const ElapsedTicker ticker(
+        progress,
+        fmt::format("loading the world ({})",
+                    scenario.map.path.empty() ? "flat ground" : scenario.map.path),
+        " (map, ground and distance field)");
+    return LoadWorld(scenario);
+  }();
   const double world_build_s = Seconds(t_world);
-  progress.Stage(fmt::format("planning with {} (time limit {:.0f} s)",
-                             EnumName(scenario.planner.planner),
-                             scenario.planner.time_limit_s));
-  const planner::PlanResult plan = planner::Plan(scenario, world);
+  progress.Stage(fmt::format("world ready in {:.1f} s", world_build_s));
+  const planner::PlanResult plan = [&] {
+    const ElapsedTicker ticker(
+        progress,
+        fmt::format("planning with {}", EnumName(scenario.planner.planner)),
+        fmt::format(" (time limit {:.0f} s)", scenario.planner.time_limit_s));
+    return planner::Plan(scenario, world);
+  }();
   WriteFileAtomically(dir / "plan.json", PlanJson(scenario, plan, world_build_s).dump(2) + "\n");
   if (plan.status != planner::PlanStatus::kSolved) {
     return Fail(dir,
