@@ -14,11 +14,7 @@ namespace {
 using marsupial::testing::ProcessResult;
 using marsupial::testing::RunMarsupial;
 
-std::filesystem::path Scratch() {
-  const auto dir = std::filesystem::path(MARSUPIAL_BINARY_DIR) / "test_scratch" / "cli_evaluate";
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path Scratch() { return marsupial::testing::ScratchDir("cli_evaluate"); }
 
 // A short mission on flat ground: take off, climb to 2 m, move 1 m sideways.
 std::filesystem::path ShortMission() {

@@ -19,11 +19,7 @@ namespace {
 using marsupial::testing::ProcessResult;
 using marsupial::testing::RunMarsupial;
 
-std::filesystem::path Scratch() {
-  const auto dir = std::filesystem::path(MARSUPIAL_BINARY_DIR) / "test_scratch" / "cli_map";
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path Scratch() { return marsupial::testing::ScratchDir("cli_map"); }
 
 // Two occupied voxels of 0.1 m and one free one.
 std::filesystem::path TinyMap() {

@@ -14,11 +14,7 @@ namespace {
 using marsupial::testing::ProcessResult;
 using marsupial::testing::RunMarsupial;
 
-std::filesystem::path Scratch() {
-  const auto dir = std::filesystem::path(MARSUPIAL_BINARY_DIR) / "test_scratch" / "cli_run";
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path Scratch() { return marsupial::testing::ScratchDir("cli_run"); }
 
 // Flat ground in a small box; the UAV flies from the platform to `goal`.
 std::filesystem::path FlatScenario(const std::string& name, const std::string& goal) {

@@ -1,13 +1,22 @@
-// RunMarsupial: runs the built `marsupial` executable and captures its output and exit status.
+// RunMarsupial: runs the built `marsupial` executable and captures its output and exit status;
+// ScratchDir: where a test writes its files.
 #pragma once
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include <sys/wait.h>
 
 namespace marsupial::testing {
+
+// A scratch folder of the build tree for one test program, created when missing.
+inline std::filesystem::path ScratchDir(const std::string& name) {
+  const auto dir = std::filesystem::path(MARSUPIAL_BINARY_DIR) / "test_scratch" / name;
+  std::filesystem::create_directories(dir);
+  return dir;
+}
 
 struct ProcessResult {
   int status = -1;
