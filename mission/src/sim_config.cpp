@@ -15,6 +15,7 @@ void UavControllerGains::Validate() const {
   RequirePositive("attitude", attitude);
   RequirePositive("rate", rate);
   RequirePositive("yaw", yaw);
+  RequirePositive("observer", observer);
 }
 
 void UgvControllerGains::Validate() const {
@@ -36,6 +37,9 @@ void SimConfig::Validate() const {
         "backend", std::to_string(static_cast<int>(backend)), EnumRule<TetherBackend>());
   RequirePositive("step", step_s);
   RequireAtLeast("ode_iterations", ode_iterations, 1);
+  if (EnumName(ode_joint).empty())
+    throw InputError(
+        "ode_joint", std::to_string(static_cast<int>(ode_joint)), EnumRule<OdeJoint>());
   if (EnumName(winch_mode).empty())
     throw InputError(
         "winch_mode", std::to_string(static_cast<int>(winch_mode)), EnumRule<WinchMode>());

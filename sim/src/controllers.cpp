@@ -10,8 +10,7 @@ namespace marsupial::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kMaxTilt = 0.5;                  // [rad] largest commanded tilt.
-constexpr double kDisturbanceTimeConstant = 0.3;  // [s] low-pass of the force observer.
+constexpr double kMaxTilt = 0.5;  // [rad] largest commanded tilt.
 
 double WrapAngle(double a) { return std::remainder(a, 2.0 * kPi); }
 
@@ -35,7 +34,7 @@ class DefaultUavController final : public UavController {
     // gravity and the thrust applied in the last step.
     if (started_) {
       const Eigen::Vector3d external = uav_.mass * (s.a_WA - gravity) - last_force_;
-      const double alpha = std::min(1.0, dt / kDisturbanceTimeConstant);
+      const double alpha = std::min(1.0, dt / gains_.observer);
       disturbance_ += alpha * (external - disturbance_);
     }
     started_ = true;
@@ -44,9 +43,11 @@ class DefaultUavController final : public UavController {
     if (command.mode == UavMode::kPosition) {
       const Eigen::Vector3d e = command.p_WA - s.p_WA;
       const double d = e.norm();
+      // Cruise, then slow down inside slow_down_distance at constant deceleration (speed as
+      // the square root of the distance), then hold with the position gain.
       double speed = std::min(command.speed, gains_.position * d);
       if (uav_.slow_down_distance > 0.0) {
-        speed = std::min(speed, command.speed * d / uav_.slow_down_distance);
+        speed = std::min(speed, command.speed * std::sqrt(d / uav_.slow_down_distance));
       }
       if (d > 1e-12) v_des = e * (speed / d);
     } else {

@@ -1,8 +1,10 @@
-// The ode tether backend: capsule bodies joined by ball joints, damped implicitly, QuickStep.
+// The ode tether backend: capsule bodies joined by ball or universal joints, damped implicitly,
+// QuickStep.
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -47,6 +49,20 @@ Eigen::Vector3d WorldPoint(dBodyID body, const Eigen::Vector3d& p_B) {
   dVector3 out;
   dBodyGetRelPointPos(body, p_B.x(), p_B.y(), p_B.z(), out);
   return ToEigen(out);
+}
+
+// The two ends of a ball or universal joint in world coordinates.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> JointAnchors(dJointID joint) {
+  dVector3 a1;
+  dVector3 a2;
+  if (dJointGetType(joint) == dJointTypeUniversal) {
+    dJointGetUniversalAnchor(joint, a1);
+    dJointGetUniversalAnchor2(joint, a2);
+  } else {
+    dJointGetBallAnchor(joint, a1);
+    dJointGetBallAnchor2(joint, a2);
+  }
+  return {ToEigen(a1), ToEigen(a2)};
 }
 
 // A rotation taking the z axis to u (any twist).
@@ -94,6 +110,9 @@ class OdeTether final : public TetherPhysics {
   void CreateElement(int joint, double length, const Eigen::Vector3d& a, const Eigen::Matrix3d& R);
   void SetLength(Element& e, double length);
   void ResetNearAnchor(std::size_t i);
+  static void SetUniversalAxes(dJointID joint,
+                               const Eigen::Vector3d& u,
+                               const Eigen::Vector3d& u_prev);
   void ResetDrumAnchor();
   void AttachDrum();
   void ApplyLength();
@@ -111,6 +130,7 @@ class OdeTether final : public TetherPhysics {
   double density_ = 0.0;
   double damping_ = 0.0;
   double stiffness_ = 0.0;
+  bool universal_ = false;
   std::vector<Element> elements_;
   dJointID drum_ball_ = nullptr;
   dJointFeedback drum_feedback_{};
@@ -135,6 +155,7 @@ OdeTether::OdeTether(const TetherInit& init)
       density_(init.model->tether.linear_density),
       damping_(init.model->tether.joint_damping),
       stiffness_(init.model->tether.joint_stiffness),
+      universal_(init.model->sim.ode_joint == OdeJoint::kUniversal),
       length_(init.deployed_length),
       target_length_(init.deployed_length) {
   const TetherLayout& layout = model_->layout;
@@ -196,9 +217,15 @@ void OdeTether::CreateElement(int joint,
   dGeomSetBody(e.geom, e.body);
   SetLength(e, length);
   e.feedback = std::make_unique<dJointFeedback>();
-  e.near_ball = dJointCreateBall(world_, nullptr);
+  // Neighbouring elements: ball or universal joints; the UAV end is always a ball joint, so the
+  // tether does not hold the UAV's heading.
+  const bool universal = universal_ && !elements_.empty();
+  e.near_ball =
+      universal ? dJointCreateUniversal(world_, nullptr) : dJointCreateBall(world_, nullptr);
   dJointSetFeedback(e.near_ball, e.feedback.get());
   const dBodyID previous = elements_.empty() ? uav_.body : elements_.back().body;
+  // A universal joint's axes go in before it is attached: attaching relates them to the bodies.
+  if (universal) SetUniversalAxes(e.near_ball, R.col(2), Axis(elements_.back()));
   dJointAttach(e.near_ball, e.body, previous);
   if (!elements_.empty() && damping_ > 0.0) {
     e.motor = dJointCreateAMotor(world_, nullptr);
@@ -232,11 +259,47 @@ void OdeTether::SetLength(Element& e, double length) {
 void OdeTether::ResetNearAnchor(std::size_t i) {
   const Element& e = elements_[i];
   const Eigen::Vector3d a = NearEnd(e);
+  if (dJointGetType(e.near_ball) == dJointTypeUniversal) {
+    // ODE sets both anchors of a universal joint from one world point and the bodies' current
+    // poses: move the previous element for a moment so its far end lies at this element's near
+    // end, and both anchors land exactly on the element ends.
+    const dBodyID previous = elements_[i - 1].body;
+    const Eigen::Vector3d c = ToEigen(dBodyGetPosition(previous));
+    const Eigen::Vector3d shifted = c + (a - FarEnd(elements_[i - 1]));
+    dBodySetPosition(previous, shifted.x(), shifted.y(), shifted.z());
+    dJointSetUniversalAnchor(e.near_ball, a.x(), a.y(), a.z());
+    dBodySetPosition(previous, c.x(), c.y(), c.z());
+    return;
+  }
   dJointSetBallAnchor(e.near_ball, a.x(), a.y(), a.z());
   // ODE takes the second anchor in the second body's frame.
   const Eigen::Vector3d b_B =
       i == 0 ? uav_.p_BA : Eigen::Vector3d(0.0, 0.0, 0.5 * elements_[i - 1].length);
   dJointSetBallAnchor2(e.near_ball, b_B.x(), b_B.y(), b_B.z());
+}
+
+void OdeTether::SetUniversalAxes(dJointID joint,
+                                 const Eigen::Vector3d& u,
+                                 const Eigen::Vector3d& u_prev) {
+  // Axis 1 in the element of axis u, axis 2 in the previous one (axis u_prev), both across the
+  // tether: the bending axis n = u x u_prev (any normal when straight) and u_prev x n.
+  Eigen::Vector3d n = u.cross(u_prev);
+  if (n.norm() < 1e-6) n = u.unitOrthogonal();
+  n.normalize();
+  const Eigen::Vector3d m = u_prev.cross(n).normalized();
+  // ODE pairs each new axis with the other's old one: set first the axis whose pair is further
+  // from parallel.
+  dVector3 old1;
+  dVector3 old2;
+  dJointGetUniversalAxis1(joint, old1);
+  dJointGetUniversalAxis2(joint, old2);
+  if (std::abs(ToEigen(old1).dot(m)) < std::abs(ToEigen(old2).dot(n))) {
+    dJointSetUniversalAxis2(joint, m.x(), m.y(), m.z());
+    dJointSetUniversalAxis1(joint, n.x(), n.y(), n.z());
+  } else {
+    dJointSetUniversalAxis1(joint, n.x(), n.y(), n.z());
+    dJointSetUniversalAxis2(joint, m.x(), m.y(), m.z());
+  }
 }
 
 void OdeTether::ResetDrumAnchor() {
@@ -342,6 +405,9 @@ void OdeTether::Merge() {
   dBodySetPosition(e.body, c.x(), c.y(), c.z());
   dBodySetLinearVel(e.body, v.x(), v.y(), v.z());
   SetLength(e, merged);
+  if (dJointGetType(e.near_ball) == dJointTypeUniversal) {
+    SetUniversalAxes(e.near_ball, Axis(e), Axis(elements_[elements_.size() - 2]));
+  }
   ResetNearAnchor(elements_.size() - 1);
   AttachDrum();
 }
@@ -440,11 +506,8 @@ std::string OdeTether::Divergence() const {
       why << "tether element " << i << " moves at " << v.norm() << " m/s";
       return why.str();
     }
-    dVector3 a1;
-    dVector3 a2;
-    dJointGetBallAnchor(e.near_ball, a1);
-    dJointGetBallAnchor2(e.near_ball, a2);
-    const double gap = (ToEigen(a1) - ToEigen(a2)).norm();
+    const auto [a1, a2] = JointAnchors(e.near_ball);
+    const double gap = (a1 - a2).norm();
     if (gap > kMaxJointGap) {
       why << "tether joint " << e.joint << " opened by " << gap << " m";
       return why.str();

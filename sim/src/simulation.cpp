@@ -25,6 +25,7 @@ constexpr int kStopPollSteps = 100;
 constexpr int kDivergencePollSteps = 10;
 constexpr double kObstacleQueryRange = 1.0;  // [m]
 constexpr double kMaxGroundStep = 0.1;       // [m] larger height changes are holes in the map.
+constexpr double kEpisodeHold = 0.5;         // [s] a condition false this long ends its episode.
 
 Eigen::Vector3d ToEigen(const dReal* v) { return {v[0], v[1], v[2]}; }
 
@@ -45,6 +46,30 @@ void InitOdeOnce() {
 }
 
 enum class Phase { kOnPlatform, kTakeoff, kTracking, kDone };
+
+// A condition reported once per episode: it begins when the condition turns true and ends once it
+// has stayed false for kEpisodeHold, so a condition that flickers makes one event, not many.
+class Episode {
+ public:
+  enum class Edge { kNone, kBegin, kEnd };
+  Edge Update(bool now, double t) {
+    if (now) {
+      last_true_ = t;
+      if (active_) return Edge::kNone;
+      active_ = true;
+      return Edge::kBegin;
+    }
+    if (active_ && t - last_true_ >= kEpisodeHold) {
+      active_ = false;
+      return Edge::kEnd;
+    }
+    return Edge::kNone;
+  }
+
+ private:
+  bool active_ = false;
+  double last_true_ = 0.0;
+};
 
 // Steps between recorded rows at `rate_hz` [Hz] with steps of `step_s` [s].
 long long RecordEvery(double rate_hz, double step_s) {
@@ -120,8 +145,8 @@ struct Simulation::Impl {
   double wp_start = 0.0;
   int reached = 0;
   int missed = 0;
-  int raised_wp = -2;
-  int clamped_wp = -2;
+  Episode raised;
+  Episode clamped;
 
   UgvState ugv;
   UgvMotion ugv_motion;
@@ -142,10 +167,10 @@ struct Simulation::Impl {
   std::optional<double> live_length;
   double live_start = 0.0;
 
-  bool uav_contact = false;
-  bool ugv_contact = false;
-  bool tether_contact = false;
-  bool ground_gap = false;
+  Episode uav_contact;
+  Episode ugv_contact;
+  Episode tether_contact;
+  Episode ground_gap;
   std::vector<EventRow> events;
 };
 
@@ -295,19 +320,18 @@ void Simulation::Impl::UpdateTargets() {
   double target =
       model.sim.winch_mode == WinchMode::kRtta ? model.sim.rtta_k * distance : w.tether_length;
   if (live_length) target = *live_length;
-  if (target < distance) {
-    target = distance * (1.0 + model.sim.short_length_margin);
-    if (raised_wp != wp) {
-      raised_wp = wp;
-      Emit("length_raised", wp, target, "target shorter than the outlet-to-UAV distance");
-    }
+  const bool short_target = target < distance;
+  if (short_target) target = distance * (1.0 + model.sim.short_length_margin);
+  if (raised.Update(short_target, t) == Episode::Edge::kBegin) {
+    Emit("length_raised", wp, target, "target shorter than the outlet-to-UAV distance");
   }
-  if (target < min_length || target > max_length) {
-    target = std::clamp(target, min_length, max_length);
-    if (clamped_wp != wp) {
-      clamped_wp = wp;
-      Emit("length_clamped", wp, target, "target outside the winch's range");
-    }
+  // On the platform and during take-off the tether rests at its shortest hanging length: a
+  // target below it is the resting state, not a clamp.
+  const bool resting = phase == Phase::kOnPlatform || phase == Phase::kTakeoff;
+  const bool outside = target < min_length || target > max_length;
+  if (outside) target = std::clamp(target, min_length, max_length);
+  if (clamped.Update(outside && !resting, t) == Episode::Edge::kBegin) {
+    Emit("length_clamped", wp, target, "target outside the winch's range");
   }
   target_length = target;
 }
@@ -327,13 +351,11 @@ void Simulation::Impl::ControlUgv(double step) {
   // Follow the ground, but not into holes of the map: a height change larger than a step the
   // UGV can climb keeps the current height, and the vertical speed stays within the limit.
   double z_next = GroundBelow(next.x(), next.y(), ugv.p_WG.z());
-  if (std::abs(z_next - ugv.p_WG.z()) > kMaxGroundStep) {
-    if (!ground_gap) Emit("ground_gap", wp, z_next - ugv.p_WG.z(), "UGV keeps its height");
-    ground_gap = true;
-    z_next = ugv.p_WG.z();
-  } else {
-    ground_gap = false;
+  const bool gap = std::abs(z_next - ugv.p_WG.z()) > kMaxGroundStep;
+  if (ground_gap.Update(gap, t) == Episode::Edge::kBegin) {
+    Emit("ground_gap", wp, z_next - ugv.p_WG.z(), "UGV keeps its height");
   }
+  if (gap) z_next = ugv.p_WG.z();
   const double max_vz = model.robot.ugv.max_speed;
   const double vz = std::clamp((z_next - ugv.p_WG.z()) / step, -max_vz, max_vz);
   dBodySetLinearVel(ugv_body, ugv_motion.v_WG.x(), ugv_motion.v_WG.y(), vz);
@@ -470,10 +492,12 @@ void Simulation::Impl::PollCommands() {
 }
 
 void Simulation::Impl::CheckContacts() {
-  auto edge = [&](bool now, bool* state, const char* what) {
-    if (now != *state) {
-      *state = now;
-      Emit(std::string(what) + (now ? "_contact_begin" : "_contact_end"), wp, 0.0);
+  auto edge = [&](bool now, Episode* episode, const char* what) {
+    const Episode::Edge e = episode->Update(now, t);
+    if (e != Episode::Edge::kNone) {
+      Emit(std::string(what) + (e == Episode::Edge::kBegin ? "_contact_begin" : "_contact_end"),
+           wp,
+           0.0);
     }
   };
   edge(tether->contact_count() > 0, &tether_contact, "tether");

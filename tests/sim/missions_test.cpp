@@ -21,9 +21,9 @@ namespace {
 
 const std::filesystem::path kData = MARSUPIAL_SHARED_DATA_DIR;
 
-// The ode backend runs about 3x faster than real time here, so by default it flies the first
-// `ode_waypoints` of a mission; MARSUPIAL_FULL_MISSIONS=1 flies them all. Other backends fly
-// whole missions.
+// The ode backend runs about 3x faster than real time here, so by default (the `long` test in
+// CI) it flies the first `ode_waypoints` of a mission; MARSUPIAL_FULL_MISSIONS=1 (the
+// `acceptance` test) flies them all. Other backends fly whole missions.
 int WaypointsToFly(TetherBackend backend, int total, int ode_waypoints) {
   if (backend != TetherBackend::kOde || std::getenv("MARSUPIAL_FULL_MISSIONS") != nullptr) {
     return total;
@@ -109,7 +109,7 @@ TEST_P(ScenarioTest, ReachesEveryTargetAlongTheWaypointPolyline) {
   if (BackendMissing(backend)) GTEST_SKIP() << "no " << EnumName(backend) << " backend";
   Mission mission = LoadMission(path);
   const int total = static_cast<int>(mission.waypoints.size());
-  mission.waypoints.resize(WaypointsToFly(backend, total, 8));
+  mission.waypoints.resize(WaypointsToFly(backend, total, 3));
   const RunResult run = Simulate(mission, mode, backend, nullptr);
   ASSERT_EQ(run.summary.status, SimStatus::kCompleted) << run.summary.message;
   EXPECT_EQ(run.summary.targets_reached, static_cast<int>(mission.waypoints.size()));
@@ -142,7 +142,12 @@ INSTANTIATE_TEST_SUITE_P(
     ScenarioTest,
     ::testing::Combine(::testing::Values("test1.yaml", "test2.yaml", "test3.yaml"),
                        ::testing::Values(WinchMode::kRtta, WinchMode::kPtr),
-                       ::testing::Values(TetherBackend::kOde, TetherBackend::kExact)));
+                       ::testing::Values(TetherBackend::kOde, TetherBackend::kExact)),
+    [](const auto& info) {
+      std::string file = std::get<0>(info.param);
+      return file.substr(0, file.find('.')) + "_" + std::string(EnumName(std::get<1>(info.param))) +
+             "_" + std::string(EnumName(std::get<2>(info.param)));
+    });
 
 class TheatreTest : public ::testing::TestWithParam<std::tuple<WinchMode, TetherBackend>> {};
 
@@ -155,7 +160,7 @@ TEST_P(TheatreTest, FirstWaypointsOfTheTheatreMissionRunToTheEnd) {
   const auto [mode, backend] = GetParam();
   if (BackendMissing(backend)) GTEST_SKIP() << "no " << EnumName(backend) << " backend";
   Mission mission = LoadMission(mission_path);
-  mission.waypoints.resize(WaypointsToFly(backend, 100, 30));
+  mission.waypoints.resize(WaypointsToFly(backend, 100, 6));
   const int n = static_cast<int>(mission.waypoints.size());
   maps::Box box = maps::Box::Empty();
   for (const Waypoint& w : mission.waypoints) box = box.Including(w.p_WG).Including(w.p_WA);
@@ -169,7 +174,11 @@ INSTANTIATE_TEST_SUITE_P(Theatre,
                          TheatreTest,
                          ::testing::Combine(::testing::Values(WinchMode::kRtta, WinchMode::kPtr),
                                             ::testing::Values(TetherBackend::kOde,
-                                                              TetherBackend::kExact)));
+                                                              TetherBackend::kExact)),
+                         [](const auto& info) {
+                           return std::string(EnumName(std::get<0>(info.param))) + "_" +
+                                  std::string(EnumName(std::get<1>(info.param)));
+                         });
 
 }  // namespace
 }  // namespace marsupial::sim

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <vector>
 
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 #include <ode/ode.h>
 
@@ -49,6 +50,39 @@ class Rig {
     return body;
   }
   TetherPhysics& tether() { return *tether_; }
+  // The element bodies from the UAV end to the drum end, walking the chain's joints.
+  std::vector<dBodyID> Elements() const {
+    std::vector<dBodyID> elements;
+    dBodyID previous = uav_;
+    dBodyID current = dJointGetBody(dBodyGetJoint(uav_, 0), 0);
+    while (current != drum_ && current != nullptr) {
+      elements.push_back(current);
+      dBodyID next = nullptr;
+      for (int i = 0; i < dBodyGetNumJoints(current); ++i) {
+        const dJointID joint = dBodyGetJoint(current, i);
+        const int type = dJointGetType(joint);
+        if (type != dJointTypeBall && type != dJointTypeUniversal) continue;
+        const dBodyID other = dJointGetBody(joint, dJointGetBody(joint, 0) == current ? 1 : 0);
+        if (other != previous) next = other;
+      }
+      previous = current;
+      current = next;
+    }
+    return elements;
+  }
+  // The joint that holds element i to element i-1 (or the UAV for i = 0).
+  dJointID NearJoint(const std::vector<dBodyID>& elements, std::size_t i) const {
+    const dBodyID previous = i == 0 ? uav_ : elements[i - 1];
+    for (int j = 0; j < dBodyGetNumJoints(elements[i]); ++j) {
+      const dJointID joint = dBodyGetJoint(elements[i], j);
+      const int type = dJointGetType(joint);
+      if ((type == dJointTypeBall || type == dJointTypeUniversal) &&
+          (dJointGetBody(joint, 0) == previous || dJointGetBody(joint, 1) == previous)) {
+        return joint;
+      }
+    }
+    return nullptr;
+  }
   void Run(double seconds) {
     const int steps = static_cast<int>(std::lround(seconds / model_.sim.step_s));
     for (int i = 0; i < steps; ++i) tether_->Step(model_.sim.step_s);
@@ -151,6 +185,70 @@ TEST(OdeTether, JointStiffnessStraightensABentChainWithoutGravity) {
   rig.Run(2.0);
   EXPECT_LT(rig.tether().UavEndForce().x(), -1e-3);
   EXPECT_GT(rig.tether().DrumEndForce().x(), 1e-3);
+}
+
+// Twist of body b relative to body a about a's z axis (the element axis) [rad].
+double Twist(dBodyID a, dBodyID b) {
+  auto rotation = [](dBodyID body) {
+    const dReal* r = dBodyGetRotation(body);
+    Eigen::Matrix3d m;
+    m << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
+    return m;
+  };
+  const Eigen::Matrix3d rel = rotation(a).transpose() * rotation(b);
+  return std::atan2(rel(1, 0) - rel(0, 1), rel(0, 0) + rel(1, 1));
+}
+
+// Spins the UAV-end element about its own axis on a straight chain without gravity: ball joints
+// let it turn alone, universal joints pass the twist on to its neighbour.
+double TwistAfterSpin(OdeJoint joint_kind) {
+  Model model = ChainModel(4, 0.15);
+  model.tether.joint_damping = 0.0;
+  model.tether.joint_stiffness = 0.0;
+  model.sim.ode_joint = joint_kind;
+  Rig rig(model, {0.0, 0.0, 1.0}, {0.6, 0.0, 1.0}, 0.6, 0.0);
+  const std::vector<dBodyID> elements = rig.Elements();
+  EXPECT_EQ(elements.size(), 4u);
+  const int expected = joint_kind == OdeJoint::kUniversal ? dJointTypeUniversal : dJointTypeBall;
+  EXPECT_EQ(dJointGetType(rig.NearJoint(elements, 0)), dJointTypeBall);  // the UAV end
+  for (std::size_t i = 1; i < elements.size(); ++i) {
+    EXPECT_EQ(dJointGetType(rig.NearJoint(elements, i)), expected) << "joint " << i;
+  }
+  dBodySetAngularVel(elements[1], 2.0, 0.0, 0.0);  // about the chain's axis (world x)
+  rig.Run(0.2);
+  EXPECT_EQ(rig.tether().Divergence(), "");
+  EXPECT_LT(rig.MaxGap(), 1e-3);
+  return std::abs(Twist(elements[1], elements[2]));
+}
+
+TEST(OdeTether, BallJointsLetAnElementTwistAlone) {
+  EXPECT_GT(TwistAfterSpin(OdeJoint::kBall), 0.2);
+}
+
+TEST(OdeTether, UniversalJointsCarryTwistToTheNeighbour) {
+  EXPECT_LT(TwistAfterSpin(OdeJoint::kUniversal), 0.01);
+}
+
+TEST(OdeTether, UniversalJointsPayOutAndReelInWithClosedJoints) {
+  Model model = ChainModel(60, 0.15);
+  model.sim.ode_joint = OdeJoint::kUniversal;
+  Rig rig(model, {0.0, 0.0, 5.0}, {2.0, 0.0, 4.0}, 2.5);
+  rig.Run(2.0);
+  double length = 2.5;
+  for (int i = 0; i < 5000; ++i) {
+    length += 0.3 * model.sim.step_s;
+    rig.tether().SetDeployedLength(length);
+    rig.tether().Step(model.sim.step_s);
+    ASSERT_LT(rig.MaxGap(), 3e-3) << "step " << i;
+  }
+  for (int i = 0; i < 5000; ++i) {
+    length -= 0.3 * model.sim.step_s;
+    rig.tether().SetDeployedLength(length);
+    rig.tether().Step(model.sim.step_s);
+    ASSERT_LT(rig.MaxGap(), 3e-3) << "step " << i;
+  }
+  EXPECT_NEAR(rig.tether().deployed_length(), 2.5, 1e-3);
+  EXPECT_EQ(rig.tether().Divergence(), "");
 }
 
 TEST(OdeTether, RestsOnTheGroundPlane) {

@@ -105,6 +105,26 @@ TEST(Simulation, PlannedLengthShorterThanTheDistanceIsRaisedWithAnEvent) {
   EXPECT_NE(t.events.find("length_raised,1"), std::string::npos) << t.events;
 }
 
+int Occurrences(const std::string& text, const std::string& word) {
+  int n = 0;
+  for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) {
+    ++n;
+  }
+  return n;
+}
+
+TEST(Simulation, ARaisedLengthOverTwoWaypointsIsOneEpisodeAndOneEvent) {
+  // Both planned lengths are shorter than the straight distances (about 1 m and 1.1 m).
+  const Model model = ShortModel(WinchMode::kPtr);
+  Mission mission = ShortMission(0.6);
+  mission.waypoints[0].tether_length = 0.6;
+  const Texts t = RunRecorded(model, mission);
+  ASSERT_EQ(t.summary.status, SimStatus::kCompleted) << t.summary.message;
+  EXPECT_EQ(Occurrences(t.events, "length_raised"), 1) << t.events;
+  // The shortest length while the UAV rests on the platform is no clamp.
+  EXPECT_EQ(Occurrences(t.events, "length_clamped"), 0) << t.events;
+}
+
 TEST(Simulation, WaypointOutOfReachTimesOutAsMissedAndTheRunGoesOn) {
   SimConfig sim;
   sim.waypoint_timeout_s = 5.0;

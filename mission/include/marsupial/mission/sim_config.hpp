@@ -23,6 +23,20 @@ struct EnumNames<TetherBackend> {
   }};
 };
 
+/// The joints between neighbouring tether elements in the ode backend.
+enum class OdeJoint {
+  kBall,       ///< Ball joints: bending and twist.
+  kUniversal,  ///< Universal joints: bending only, as the reference simulator.
+};
+
+template <>
+struct EnumNames<OdeJoint> {
+  static constexpr std::array<std::pair<OdeJoint, std::string_view>, 2> kNames{{
+      {OdeJoint::kBall, "ball"},
+      {OdeJoint::kUniversal, "universal"},
+  }};
+};
+
 /// Where the winch's target length comes from.
 enum class WinchMode {
   kRtta,  ///< rtta_k x current outlet-to-UAV distance.
@@ -39,11 +53,13 @@ struct EnumNames<WinchMode> {
 
 /// Cascaded UAV controller: position error -> velocity command -> acceleration -> thrust.
 struct UavControllerGains {
-  double position = 1.0;   ///< Velocity command per position error [1/s], > 0.
-  double velocity = 4.0;   ///< Acceleration command per velocity error [1/s], > 0.
-  double attitude = 40.0;  ///< Angular acceleration per attitude error [1/s^2], > 0.
-  double rate = 12.0;      ///< Angular acceleration per body-rate error [1/s], > 0.
-  double yaw = 1.0;        ///< Yaw-rate command per yaw error [1/s], > 0.
+  double position = 1.0;     ///< Velocity command per position error [1/s], > 0.
+  double velocity = 15.0;    ///< Acceleration command per velocity error [1/s], > 0.
+  double attitude = 1600.0;  ///< Angular acceleration per attitude error [1/s^2], > 0.
+  double rate = 80.0;        ///< Angular acceleration per body-rate error [1/s], > 0.
+  double yaw = 1.0;          ///< Yaw-rate command per yaw error [1/s], > 0.
+  /// Time constant of the disturbance observer that estimates the tether's pull [s], > 0.
+  double observer = 0.02;
 
   /// Throws InputError naming the first gain that is not finite and positive.
   void Validate() const;
@@ -57,6 +73,7 @@ void VisitFields(UavControllerGains& c, V&& v) {
   v("attitude", c.attitude);
   v("rate", c.rate);
   v("yaw", c.yaw);
+  v("observer", c.observer);
 }
 
 /// UGV controller: position and heading errors -> velocity commands.
@@ -112,6 +129,7 @@ struct SimConfig {
   TetherBackend backend = TetherBackend::kOde;  ///< Tether physics.
   double step_s = 0.001;                        ///< Physics step [s], > 0.
   int ode_iterations = 50;                      ///< QuickStep iterations (ode backend), >= 1.
+  OdeJoint ode_joint = OdeJoint::kBall;         ///< Element-to-element joints (ode backend).
   WinchMode winch_mode = WinchMode::kRtta;      ///< Source of the winch's target length.
   double rtta_k = 1.05;  ///< rtta: target length = k x outlet-to-UAV distance, >= 1.
   /// A target length below the straight distance d is raised to d x (1 + margin), >= 0.
@@ -136,6 +154,7 @@ void VisitFields(SimConfig& c, V&& v) {
   v("backend", c.backend);
   v("step", c.step_s);
   v("ode_iterations", c.ode_iterations);
+  v("ode_joint", c.ode_joint);
   v("winch_mode", c.winch_mode);
   v("rtta_k", c.rtta_k);
   v("short_length_margin", c.short_length_margin);
