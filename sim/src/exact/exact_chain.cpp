@@ -173,6 +173,10 @@ void ExactChainParams::Validate() const {
           "joint_stiffness",
           joint_stiffness,
           "must be >= 0");
+  Require(finite(end_a_twist_damping) && end_a_twist_damping >= 0,
+          "end_a_twist_damping",
+          end_a_twist_damping,
+          "must be >= 0");
   Require(finite(drag) && drag >= 0, "drag", drag, "must be >= 0");
   Require(finite(element_length) && element_length > 0, "element_length", element_length, "> 0");
   Require(min_element_ratio > 0 && min_element_ratio < 1,
@@ -435,6 +439,7 @@ void ExactChain::SubStep(double h, double payout_rate, double friction) {
     const Matrix3d inertia = inertia_t_[i] * Matrix3d::Identity() +
                              (inertia_a_[i] - inertia_t_[i]) * (a * a.transpose());
     diag_[kk] = inertia + h * damping * Matrix3d::Identity();
+    if (i == 0) diag_[kk] += (h * params_.end_a_twist_damping) * (a * a.transpose());
     band2_[kk] = i > 0 ? -h * c : 0.0;
     const Matrix3d arm = (0.5 * l_[i]) * Skew(a);
     lower_[kk] = arm;       // Row w_i, column P_i: -[r-]x with r- = -l/2 a.
@@ -538,6 +543,11 @@ bool ExactChain::SplitOrMerge() {
                                (inertia_a_[i] - inertia_t_[i]) * (ai * ai.transpose());
       momentum += inertia * w_[i] + m_[i] * (c_[i] - center).cross(v_[i] - velocity);
     }
+    // About the new axis, the two elements' mean spin: the orbital momentum of a kinked pair has
+    // a part along the chord that a thin rod's tiny axial inertia would turn into a fast spin.
+    const double spin =
+        (inertia_a_[0] * a0.dot(w_[0]) * a0.dot(a) + inertia_a_[1] * a1.dot(w_[1]) * a1.dot(a)) /
+        (inertia_a_[0] + inertia_a_[1]);
     q_[1] = Quaterniond::FromTwoVectors(a1, a) * q_[1];
     q_[1].normalize();
     c_[1] = center;
@@ -545,9 +555,9 @@ bool ExactChain::SplitOrMerge() {
     l_[1] = len;
     m_[1] = mass;
     UpdateInertia(1);
+    // Across the new axis from the angular momentum.
     const double it = inertia_t_[1];
-    const double ia = inertia_a_[1];
-    w_[1] = momentum / it + (1.0 / ia - 1.0 / it) * a.dot(momentum) * a;
+    w_[1] = (momentum - a.dot(momentum) * a) / it + spin * a;
     c_.erase(c_.begin());
     v_.erase(v_.begin());
     w_.erase(w_.begin());

@@ -85,6 +85,8 @@ ExactTether::ExactTether(const TetherInit& init)
   // The chain runs from the outlet (end A, where it pays out) to the UAV (end B).
   std::vector<Eigen::Vector3d> joints(init.p_W_joints.rbegin(), init.p_W_joints.rend());
   ExactChainParams params = ExactChainParamsFrom(model_->tether);
+  // The drum holds the tether's twist at the outlet.
+  params.end_a_twist_damping = model_->tether.joint_damping;
   chain_ = std::make_unique<ExactChain>(params, joints);
   dWorldSetQuickStepNumIterations(world_, model_->sim.ode_iterations);
 }

@@ -22,6 +22,9 @@ struct ExactChainParams {
   double radius = 0.004;                ///< Capsule radius [m], > 0 (inertia).
   double joint_damping = 0.05;    ///< Inner joints, on relative angular velocity [N m s/rad], >= 0.
   double joint_stiffness = 0.01;  ///< Inner joints, bending about straight [N m/rad], >= 0.
+  /// Damping of the element at end A spinning about its own axis [N m s/rad], >= 0: an outlet
+  /// that holds the tether's twist (0: a free pivot).
+  double end_a_twist_damping = 0.0;
   /// Drag on each element's velocity per length [N s/m^2], >= 0; zero at rest, so it leaves
   /// equilibria unchanged (a settling aid; 0 in simulations).
   double drag = 0.0;
