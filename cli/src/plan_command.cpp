@@ -30,6 +30,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Paths turning less than this in all [rad] have no meaningful relative smoothness gain.
+constexpr double kMinTurning = 0.2;
+
 double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
@@ -195,18 +198,20 @@ ExitCode RunCampaign(const CampaignFlags& flags) {
   }
 
   nlohmann::json all = nlohmann::json::array();
-  std::cout << fmt::format("{:<12} {:>5} {:>6} {:>7} {:>9} {:>9} {:>6} {:>8} {:>8} {:>8} {:>4}\n",
-                           "map",
-                           "query",
-                           "solved",
-                           "refused",
-                           "first_s",
-                           "total_s",
-                           "kept%",
-                           "dur_gain",
-                           "turn_gain",
-                           "clr_gain",
-                           "viol");
+  std::cout << fmt::format(
+      "{:<12} {:>5} {:>8} {:>6} {:>7} {:>9} {:>9} {:>6} {:>8} {:>8} {:>8} {:>4}\n",
+      "map",
+      "query",
+      "feasible",
+      "solved",
+      "refused",
+      "first_s",
+      "total_s",
+      "kept%",
+      "dur_gain",
+      "turn_gain",
+      "clr_gain",
+      "viol");
   for (MapQueries& m : maps_to_run) {
     m.base.Validate();
     const auto t_world = Clock::now();
@@ -239,7 +244,8 @@ ExitCode RunCampaign(const CampaignFlags& flags) {
         if (r.before.duration_s > 0) {
           duration_gain.push_back(1.0 - out.duration_s / r.before.duration_s);
         }
-        if (r.before.turning_angle > 0) {
+        // Relative smoothness gains only where the sampled path turns at all.
+        if (r.before.turning_angle > kMinTurning) {
           turning_gain.push_back(1.0 - out.turning_angle / r.before.turning_angle);
         }
         const double c_in =
@@ -255,10 +261,11 @@ ExitCode RunCampaign(const CampaignFlags& flags) {
       }
     }
     std::cout << fmt::format(
-        "{:<12} {:>5} {:>6} {:>7} {:>9.3f} {:>9.3f} {:>6.0f} {:>8.3f} {:>8.3f} {:>8.3f} {:>4}  "
-        "(world {:.1f} s)\n",
+        "{:<12} {:>5} {:>8} {:>6} {:>7} {:>9.3f} {:>9.3f} {:>6.0f} {:>8.3f} {:>8.3f} {:>8.3f} "
+        "{:>4}  (world {:.1f} s)\n",
         m.name,
         m.queries.size(),
+        m.queries.size() - static_cast<std::size_t>(refused),
         solved,
         refused,
         Median(first),

@@ -94,14 +94,12 @@ ExitCode RunVerify(const VerifyFlags& flags) {
 
   const maps::OccupancyMap obstacles =
       scenario_obstacles ? std::move(*scenario_obstacles) : LoadObstacles(map_path, map_options);
-  const maps::CollisionChecker collision(obstacles);
   std::vector<planner::VerifyWaypoint> waypoints;
   for (const Waypoint& w : mission.waypoints) {
     waypoints.push_back(
         {.p_WG = w.p_WG, .yaw_WG = w.yaw_WG, .p_WA = w.p_WA, .tether_length = w.tether_length});
   }
-  const planner::VerifyReport report =
-      planner::VerifyPath(waypoints, obstacles, collision, options);
+  const planner::VerifyReport report = planner::VerifyPath(waypoints, obstacles, options);
 
   const auto shown = [](double value) {
     return value == std::numeric_limits<double>::infinity() ? std::string("-")

@@ -5,17 +5,21 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Geometry>
+
 #include "marsupial/catenary/curve.hpp"
 #include "marsupial/catenary/solver.hpp"
 #include "marsupial/planner/tether_search.hpp"
+
+#include "field_bounds.hpp"
 
 namespace marsupial::planner {
 namespace {
 
 constexpr int kMinTetherPoints = 8;
 constexpr int kMaxTetherPoints = 400;
-// UGV body sampled along its vertical axis at this spacing [m].
-constexpr double kUgvAxisSpacing = 0.25;
+// The UGV body's field bound is refined down to cells this size [m].
+constexpr double kUgvFinestCell = 0.04;
 
 }  // namespace
 
@@ -50,6 +54,8 @@ FeasibilityOptions MakeFeasibilityOptions(const RobotConfig& robot,
   options.motion_resolution = planner.motion_check_resolution;
   options.length_tolerance = planner.length_search_tolerance;
   options.ugv_radius = robot.ugv.FootprintRadius();
+  options.ugv_length = robot.ugv.body_size.x();
+  options.ugv_width = robot.ugv.body_size.y();
   options.ugv_height = robot.ugv.body_size.z();
   options.p_GO = robot.winch.p_GO;
   return options;
@@ -65,15 +71,20 @@ std::optional<double> FeasibilityChecker::GroundHeight(const Eigen::Vector2d& xy
 }
 
 double FeasibilityChecker::UgvClearance(const Eigen::Vector3d& p_WG) const {
-  const double bottom = p_WG.z() + options_.ugv_ground_gap;
-  const double top = p_WG.z() + std::max(options_.ugv_height, options_.ugv_ground_gap);
-  const int n = std::max(2, static_cast<int>(std::ceil((top - bottom) / kUgvAxisSpacing)) + 1);
-  double clearance = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < n; ++i) {
-    const double z = bottom + (top - bottom) * i / (n - 1);
-    clearance = std::min(clearance, world_.field.Distance({p_WG.x(), p_WG.y(), z}));
-  }
-  return clearance - options_.ugv_radius;
+  return UgvClearance(p_WG, options_.ugv_clearance + options_.margin);
+}
+
+// The body box at the plan's heading, from the field: cells of it lie in the balls through their
+// corners, split where their bound falls below `needed` (field_bounds.hpp).
+double FeasibilityChecker::UgvClearance(const Eigen::Vector3d& p_WG, double needed) const {
+  const double bottom = options_.ugv_ground_gap;
+  const double top = std::max(options_.ugv_height, options_.ugv_ground_gap + 1e-3);
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.linear() = Eigen::AngleAxisd(options_.ugv_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X_WB.translation() = p_WG + Eigen::Vector3d(0.0, 0.0, 0.5 * (bottom + top));
+  const Eigen::Vector3d half(
+      0.5 * options_.ugv_length, 0.5 * options_.ugv_width, 0.5 * (top - bottom));
+  return BoxClearanceBound(world_.field, X_WB, half, needed, kUgvFinestCell, 0.0);
 }
 
 double FeasibilityChecker::UavClearance(const Eigen::Vector3d& p_WA) const {
@@ -137,7 +148,7 @@ StateCheck FeasibilityChecker::CheckState(const Eigen::Vector2d& ugv_xy,
     return check;
   }
   check.p_WG = Eigen::Vector3d(ugv_xy.x(), ugv_xy.y(), *z);
-  check.p_WO = Outlet(check.p_WG);
+  check.p_WO = Outlet(check.p_WG, options_.ugv_yaw);
   if (!world_.workspace.Contains(p_WA)) {
     check.status = StateStatus::kUavOutsideWorkspace;
     return check;
@@ -186,6 +197,12 @@ bool FeasibilityChecker::CheckMotion(const StateCheck& from,
   std::vector<Eigen::Vector3d> previous =
       TetherPoints(from.p_WO, from.p_WA, from_length, from.p_WG.z(), count);
   double z = from.p_WG.z();
+  // Clearances change no faster than the body moves: a state within the last checked state's
+  // excess clearance of it needs no new check.
+  Eigen::Vector3d ugv_checked = from.p_WG;
+  double ugv_excess = from.clearance.ugv - ugv_required;
+  Eigen::Vector3d uav_checked = from.p_WA;
+  double uav_excess = from.clearance.uav - uav_required;
   for (int i = 1; i <= steps; ++i) {
     const double t = static_cast<double>(i) / steps;
     const Eigen::Vector2d xy = (from.p_WG + t * (to.p_WG - from.p_WG)).head<2>();
@@ -198,12 +215,22 @@ bool FeasibilityChecker::CheckMotion(const StateCheck& from,
       const std::optional<double> ground = GroundHeight(xy, z);
       if (!ground) return false;
       p_WG = Eigen::Vector3d(xy.x(), xy.y(), *ground);
-      if (UgvClearance(p_WG) < ugv_required) return false;
-      if (UavClearance(p_WA) < uav_required) return false;
+      if ((p_WG - ugv_checked).norm() > ugv_excess) {
+        const double clearance = UgvClearance(p_WG, ugv_required);
+        if (clearance < ugv_required) return false;
+        ugv_checked = p_WG;
+        ugv_excess = clearance - ugv_required;
+      }
+      if ((p_WA - uav_checked).norm() > uav_excess) {
+        const double clearance = UavClearance(p_WA);
+        if (clearance < uav_required) return false;
+        uav_checked = p_WA;
+        uav_excess = clearance - uav_required;
+      }
     }
     if (std::abs(p_WG.z() - z) > world_.field.resolution() * 2.0 + 0.1) return false;
     z = p_WG.z();
-    const Eigen::Vector3d p_WO = Outlet(p_WG);
+    const Eigen::Vector3d p_WO = Outlet(p_WG, options_.ugv_yaw);
     if (length > options_.max_tether_length + 1e-9) return false;
     if (length < options_.min_slack_ratio * (p_WA - p_WO).norm() - 1e-9) return false;
     std::vector<Eigen::Vector3d> points = TetherPoints(p_WO, p_WA, length, p_WG.z(), count);

@@ -2,16 +2,23 @@
 #include "marsupial/planner/plan.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <random>
 #include <sstream>
+#include <unordered_map>
+
+#include <Eigen/Geometry>
 
 #include "marsupial/maps/clearance.hpp"
+#include "marsupial/planner/tether_search.hpp"
 
 #include "drivable_field.hpp"
 #include "sampling_search.hpp"
 #include "trajectory_optimizer.hpp"
+#include "voxel_index.hpp"
 
 namespace marsupial::planner {
 namespace {
@@ -81,18 +88,13 @@ std::vector<VerifyWaypoint> ToVerify(const std::vector<PlannedWaypoint>& waypoin
   return out;
 }
 
-// Headings along the UGV path: the direction of the next move, held while the UGV stands.
-std::vector<PlannedWaypoint> ToWaypoints(const Trajectory& trajectory, double start_yaw) {
+// The holonomic UGV keeps its start heading, the one its body was checked at.
+std::vector<PlannedWaypoint> ToWaypoints(const Trajectory& trajectory, double yaw) {
   std::vector<PlannedWaypoint> out;
-  double yaw = start_yaw;
   double time = 0.0;
   for (std::size_t i = 0; i < trajectory.points.size(); ++i) {
     const TrajectoryPoint& p = trajectory.points[i];
     if (i > 0) time += trajectory.dt[i - 1];
-    if (i + 1 < trajectory.points.size()) {
-      const Eigen::Vector2d step = (trajectory.points[i + 1].p_WG - p.p_WG).head<2>();
-      if (step.norm() > 0.02 && i > 0) yaw = std::atan2(step.y(), step.x());
-    }
     out.push_back({.p_WG = p.p_WG,
                    .yaw_WG = yaw,
                    .p_WA = p.p_WA,
@@ -139,7 +141,7 @@ bool TrajectoryValid(const Trajectory& trajectory, const FeasibilityChecker& che
   for (const TrajectoryPoint& p : trajectory.points) {
     StateCheck s;
     s.p_WG = p.p_WG;
-    s.p_WO = checker.Outlet(p.p_WG);
+    s.p_WO = checker.Outlet(p.p_WG, checker.options().ugv_yaw);
     s.p_WA = p.p_WA;
     s.tether_length = p.tether_length;
     states.push_back(s);
@@ -147,6 +149,89 @@ bool TrajectoryValid(const Trajectory& trajectory, const FeasibilityChecker& che
   for (std::size_t i = 1; i < states.size(); ++i) {
     if (!checker.CheckMotion(states[i - 1], states[i])) return false;
   }
+  return true;
+}
+
+// Checked states by their exact coordinates: the planners ask about the same states again and
+// again (as a sample, then as the ends of each motion). Safe across threads (PRM* grows its
+// roadmap in a second one).
+class StateCache {
+ public:
+  explicit StateCache(const FeasibilityChecker& checker) : checker_(checker) {}
+  /// Sets the check of `s` (a start or goal state with its exact tether).
+  void Insert(const JointState& s, const StateCheck& check) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const Key key{s.ugv.x(), s.ugv.y(), s.uav.x(), s.uav.y(), s.uav.z()};
+    map_[key] = check;
+    pinned_.push_back(key);
+  }
+  StateCheck Check(const JointState& s) const {
+    const Key key{s.ugv.x(), s.ugv.y(), s.uav.x(), s.uav.y(), s.uav.z()};
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (const auto it = map_.find(key); it != map_.end()) return it->second;
+    }
+    const StateCheck check = checker_.CheckState(s.ugv, s.uav);
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (map_.size() >= kCapacity) {
+      // Keep the inserted states, drop the rest.
+      std::unordered_map<Key, StateCheck, Hash> kept;
+      for (const Key& k : pinned_) kept.emplace(k, map_.at(k));
+      map_ = std::move(kept);
+    }
+    map_.emplace(key, check);
+    return check;
+  }
+
+ private:
+  static constexpr std::size_t kCapacity = 100000;
+  using Key = std::array<double, 5>;
+  struct Hash {
+    std::size_t operator()(const Key& key) const {
+      std::size_t h = 0;
+      for (const double v : key) h = h * 1000003u ^ std::hash<double>{}(v);
+      return h;
+    }
+  };
+  const FeasibilityChecker& checker_;
+  mutable std::mutex mutex_;
+  mutable std::unordered_map<Key, StateCheck, Hash> map_;
+  std::vector<Key> pinned_;
+};
+
+// Smallest exact distance from the tether polyline to the voxels, searched up to `cap` [m].
+double ExactTetherClearance(const std::vector<Eigen::Vector3d>& points,
+                            const maps::OccupancyMap& obstacles,
+                            double cap) {
+  double clearance = cap;
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    clearance = std::min(
+        clearance, maps::ExactSegmentClearance(obstacles, points[k], points[k + 1], clearance));
+  }
+  return clearance;
+}
+
+// Lengthens the tether of a valid state until its exact clearance (the voxels, as VerifyPath
+// sees them) keeps the required one: the start and the goal states are the path's ends and get
+// no interpolation margin. False when no length up to the maximum does.
+bool MakeTetherExact(StateCheck& state,
+                     const FeasibilityChecker& checker,
+                     const maps::OccupancyMap& obstacles) {
+  const FeasibilityOptions& o = checker.options();
+  const auto margin = [&](double length) {
+    const std::vector<Eigen::Vector3d> points =
+        checker.TetherPoints(state.p_WO, state.p_WA, length, state.p_WG.z());
+    // 5 mm for the exact check's own, coarser polyline.
+    return ExactTetherClearance(points, obstacles, o.tether_clearance + 0.05) -
+           (o.tether_clearance + 0.005);
+  };
+  if (margin(state.tether_length) >= 0.0) return true;
+  TetherSearchOptions search;
+  search.tolerance = o.length_tolerance;
+  const TetherSearchResult found =
+      FindShortestTether(margin, state.tether_length, o.max_tether_length, search);
+  if (!found.found) return false;
+  state.tether_length = found.length;
   return true;
 }
 
@@ -210,6 +295,7 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
   FeasibilityOptions options =
       MakeFeasibilityOptions(scenario.robot, scenario.tether, scenario.planner);
   options.margin = 0.5 * world.field.resolution();
+  options.ugv_yaw = scenario.start.yaw_WG;
   const VerifyOptions verify_options = MakeVerifyOptions(scenario);
 
   // The goal.
@@ -249,6 +335,25 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
                       Format(world.workspace.min) + ".." + Format(world.workspace.max));
   }
   const StateCheck start_check = exact_margin_checker.CheckState(start_xy, start_uav);
+  if (start_check.status == StateStatus::kUgvTooClose) {
+    // The body's exact distance to the voxels at its heading, as VerifyPath measures it.
+    const Eigen::Vector3d size = scenario.robot.ugv.body_size;
+    const double height = size.z() - options.ugv_ground_gap;
+    const Eigen::Vector3d centre =
+        start_check.p_WG + Eigen::Vector3d(0, 0, options.ugv_ground_gap + 0.5 * height);
+    const VoxelIndex voxels(world.obstacles, maps::Box{centre, centre}.Inflated(2.0));
+    const double exact =
+        voxels.UprightBoxClearance(centre, options.ugv_yaw, {size.x(), size.y(), height}, 2.0);
+    const std::string where = " at heading " + Format(options.ugv_yaw) + " rad";
+    return Refuse(PlanStatus::kStartInCollision,
+                  exact < options.ugv_clearance
+                      ? "start: UGV body " + Format(exact) + " m from the obstacle voxels" + where +
+                            ", below " + Format(options.ugv_clearance) + " m"
+                      : "start: UGV body " + Format(exact) + " m from the obstacle voxels" + where +
+                            ", but the distance field's bound " +
+                            Format(start_check.clearance.ugv) + " m is below " +
+                            Format(options.ugv_clearance) + " m");
+  }
   if (start_check.status != StateStatus::kValid) {
     return Refuse(start_check.status == StateStatus::kUgvNotDrivable
                       ? PlanStatus::kStartNotDrivable
@@ -264,6 +369,18 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
     options.margin = 0.0;
   }
   const FeasibilityChecker checker(world, options);
+  StateCache states(checker);
+  {
+    StateCheck start_state = checker.CheckState(start_xy, start_uav);
+    if (start_state.status == StateStatus::kValid &&
+        !MakeTetherExact(start_state, checker, world.obstacles)) {
+      return Refuse(PlanStatus::kStartInCollision,
+                    "start: no tether length up to " + Format(options.max_tether_length) +
+                        " m keeps the tether " + Format(options.tether_clearance) +
+                        " m from the obstacle voxels");
+    }
+    states.Insert({start_xy, start_uav}, start_state);
+  }
 
   // Goal configurations: the UGV where it starts, under the goal, on the way, and around it.
   std::vector<JointState> goal_states;
@@ -284,8 +401,11 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
         const double phi = 2.0 * M_PI * unit(rng);
         xy = goal_xy + r * Eigen::Vector2d(std::cos(phi), std::sin(phi));
       }
-      if (checker.CheckState(xy, goal).status == StateStatus::kValid) {
+      StateCheck goal_state = checker.CheckState(xy, goal);
+      if (goal_state.status == StateStatus::kValid &&
+          MakeTetherExact(goal_state, checker, world.obstacles)) {
         goal_states.push_back({xy, goal});
+        states.Insert(goal_states.back(), goal_state);
       }
     }
   }
@@ -314,11 +434,11 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
   problem.range = kRange;
   problem.seed = static_cast<std::uint32_t>(scenario.seed ^ (scenario.seed >> 32));
   problem.state_valid = [&](const JointState& s) {
-    return checker.CheckState(s.ugv, s.uav).status == StateStatus::kValid;
+    return states.Check(s).status == StateStatus::kValid;
   };
   problem.motion_valid = [&](const JointState& a, const JointState& b) {
-    const StateCheck from = checker.CheckState(a.ugv, a.uav);
-    const StateCheck to = checker.CheckState(b.ugv, b.uav);
+    const StateCheck from = states.Check(a);
+    const StateCheck to = states.Check(b);
     return from.status == StateStatus::kValid && to.status == StateStatus::kValid &&
            checker.CheckMotion(from, to);
   };
@@ -338,8 +458,9 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
   // Densify: tether lengths interpolated linearly, as the motion check assumed.
   Trajectory input;
   {
+    const StateCache& cache = states;
     std::vector<StateCheck> states;
-    for (const JointState& s : search.path) states.push_back(checker.CheckState(s.ugv, s.uav));
+    for (const JointState& s : search.path) states.push_back(cache.Check(s));
     input.points.push_back({states[0].p_WG, states[0].p_WA, states[0].tether_length});
     for (std::size_t i = 1; i < states.size(); ++i) {
       const StateCheck& a = states[i - 1];
@@ -367,7 +488,7 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
   const double start_yaw = scenario.start.yaw_WG;
   std::vector<PlannedWaypoint> input_waypoints = ToWaypoints(input, start_yaw);
   const VerifyReport input_report =
-      VerifyPath(ToVerify(input_waypoints), world.obstacles, world.collision, verify_options);
+      VerifyPath(ToVerify(input_waypoints), world.obstacles, verify_options, &world.field);
   result.before = Figures(input, input_report);
   result.after = result.before;
   result.planning_time_s = Seconds(t_start);
@@ -381,14 +502,19 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
     result.optimized = true;
     const DrivableField drivable = DrivableField::Build(
         world.ground, world.workspace, std::max(world.ground.resolution(), 0.05));
+    // The optimiser places the outlet without a heading: give it the outlet at the plan's one.
+    FeasibilityOptions optimizer_options = options;
+    optimizer_options.p_GO =
+        Eigen::AngleAxisd(options.ugv_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+        options.p_GO;
     const OptimizerOutcome outcome =
-        OptimizeTrajectory(input, world, drivable, options, limits, scenario.optimizer);
+        OptimizeTrajectory(input, world, drivable, optimizer_options, limits, scenario.optimizer);
     if (!outcome.usable) {
       result.optimization_note = "kept the sampled path: " + outcome.message;
     } else {
       const std::vector<PlannedWaypoint> candidate = ToWaypoints(outcome.trajectory, start_yaw);
       const VerifyReport report =
-          VerifyPath(ToVerify(candidate), world.obstacles, world.collision, verify_options);
+          VerifyPath(ToVerify(candidate), world.obstacles, verify_options, &world.field);
       const bool field_valid = TrajectoryValid(outcome.trajectory, checker);
       const double margin_in = WorstMargin(input_report.minimum, verify_options);
       const double margin_out = WorstMargin(report.minimum, verify_options);

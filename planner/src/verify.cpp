@@ -11,11 +11,16 @@
 #include "marsupial/catenary/solver.hpp"
 #include "marsupial/mission/robot_config.hpp"
 
+#include "field_bounds.hpp"
+#include "voxel_index.hpp"
+
 namespace marsupial::planner {
 namespace {
 
 // Clearances are searched this far [m]: larger ones are reported as this value.
 constexpr double kSearchCap = 0.8;
+// The UGV body's field bound is refined down to cells this size [m].
+constexpr double kBoxFinestCell = 0.05;
 
 // Tracks one rule's runs of violating states.
 class RunTracker {
@@ -100,8 +105,8 @@ const char* ToString(ViolationKind kind) {
 
 VerifyReport VerifyPath(const std::vector<VerifyWaypoint>& waypoints,
                         const maps::OccupancyMap& obstacles,
-                        const maps::CollisionChecker& collision,
-                        const VerifyOptions& options) {
+                        const VerifyOptions& options,
+                        const maps::DistanceField* field) {
   VerifyReport report;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   report.minimum = {kInf, kInf, kInf};
@@ -111,22 +116,58 @@ VerifyReport VerifyPath(const std::vector<VerifyWaypoint>& waypoints,
   RunTracker tether(ViolationKind::kTetherClearance, options.tether_clearance);
   RunTracker length(ViolationKind::kTetherTooShort, 0.0);
 
+  // The field's bounds on the exact distance at p: [interpolant - slack, interpolant + slack]
+  // inside its grid, else [-inf, inf].
+  const double slack = field != nullptr ? InterpolationSlack(*field) : 0.0;
+  const auto field_bounds = [&](const Eigen::Vector3d& p) -> std::pair<double, double> {
+    if (field == nullptr || !field->bounds().Contains(p)) return {-kInf, kInf};
+    const double d = field->Distance(p);
+    return {d - slack, d + slack};
+  };
+  // Each state is searched only as far as the smallest clearance so far (never below the
+  // required one): the minimum and every violation stay exact, farther obstacles cannot matter.
+  const auto search_cap = [](double required, double minimum) {
+    return std::max(required, std::min(kSearchCap, minimum));
+  };
+
+  // The occupied voxels the UGV body could come within the search cap of.
+  std::optional<VoxelIndex> voxels;
+  if (options.check_ugv) {
+    maps::Box region = maps::Box::Empty();
+    for (const VerifyWaypoint& w : waypoints) {
+      region = region.Including(w.p_WG + Eigen::Vector3d(0, 0, options.ugv_ground_gap))
+                   .Including(w.p_WG + Eigen::Vector3d(0, 0, options.ugv_body_size.z()));
+    }
+    const double reach = 0.5 * options.ugv_body_size.head<2>().norm() + kSearchCap + 0.1;
+    region.min -= Eigen::Vector3d(reach, reach, kSearchCap + 0.1);
+    region.max += Eigen::Vector3d(reach, reach, kSearchCap + 0.1);
+    voxels.emplace(obstacles, region);
+  }
+
   const auto check = [&](const VerifyWaypoint& s, double position) {
     ++report.states_checked;
-    const double cap = kSearchCap;
     // UAV.
-    const double d_uav = maps::ExactPointClearance(obstacles, s.p_WA, cap);
-    report.minimum.uav = std::min(report.minimum.uav, d_uav);
-    uav.Add(d_uav < options.uav_clearance, position, d_uav, s.p_WA, report.violations);
+    {
+      const double cap = search_cap(options.uav_clearance, report.minimum.uav);
+      const auto [low, high] = field_bounds(s.p_WA);
+      const double d_uav =
+          low >= cap ? cap : maps::ExactPointClearance(obstacles, s.p_WA, std::min(cap, high));
+      report.minimum.uav = std::min(report.minimum.uav, d_uav);
+      uav.Add(d_uav < options.uav_clearance, position, d_uav, s.p_WA, report.violations);
+    }
     // UGV body box.
     if (options.check_ugv) {
       const double height = options.ugv_body_size.z() - options.ugv_ground_gap;
       Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
       X_WB.linear() = Eigen::AngleAxisd(s.yaw_WG, Eigen::Vector3d::UnitZ()).toRotationMatrix();
       X_WB.translation() = s.p_WG + Eigen::Vector3d(0, 0, options.ugv_ground_gap + 0.5 * height);
-      const maps::ShapeClearance body = collision.Box(
-          X_WB, Eigen::Vector3d(options.ugv_body_size.x(), options.ugv_body_size.y(), height), cap);
-      const double d_ugv = body.collides ? 0.0 : body.distance;
+      const Eigen::Vector3d size(options.ugv_body_size.x(), options.ugv_body_size.y(), height);
+      const double cap = search_cap(options.ugv_clearance, report.minimum.ugv);
+      const bool far =
+          field != nullptr && field->bounds().Contains(X_WB.translation()) &&
+          BoxClearanceBound(*field, X_WB, 0.5 * size, cap, kBoxFinestCell, slack) >= cap;
+      const double d_ugv =
+          far ? cap : voxels->UprightBoxClearance(X_WB.translation(), s.yaw_WG, size, cap);
       report.minimum.ugv = std::min(report.minimum.ugv, d_ugv);
       ugv.Add(d_ugv < options.ugv_clearance, position, d_ugv, s.p_WG, report.violations);
     }
@@ -146,13 +187,29 @@ VerifyReport VerifyPath(const std::vector<VerifyWaypoint>& waypoints,
     const int count =
         std::max(2, static_cast<int>(std::ceil(shape.length / options.tether_spacing)) + 1);
     const std::vector<Eigen::Vector3d> points = catenary::SamplePoints(shape, count);
-    const maps::PolylineClearance d_tether = maps::ExactPolylineClearance(obstacles, points, cap);
-    report.minimum.tether = std::min(report.minimum.tether, d_tether.distance);
-    tether.Add(d_tether.distance < options.tether_clearance,
-               position,
-               d_tether.distance,
-               d_tether.point,
-               report.violations);
+    // Segment by segment; a segment lies within half its length of its midpoint.
+    double d_tether = search_cap(options.tether_clearance, report.minimum.tether);
+    std::size_t nearest = points.size();
+    for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+      const Eigen::Vector3d mid = 0.5 * (points[k] + points[k + 1]);
+      const double half_length = 0.5 * (points[k + 1] - points[k]).norm();
+      const auto [low, high] = field_bounds(mid);
+      if (low - half_length >= d_tether) continue;
+      const double d = maps::ExactSegmentClearance(
+          obstacles, points[k], points[k + 1], std::min(d_tether, high));
+      if (d < d_tether) {
+        d_tether = d;
+        nearest = k;
+      }
+    }
+    report.minimum.tether = std::min(report.minimum.tether, d_tether);
+    Eigen::Vector3d where = s.p_WA;
+    if (d_tether < options.tether_clearance && nearest < points.size()) {
+      where = maps::ExactPolylineClearance(
+                  obstacles, {points[nearest], points[nearest + 1]}, kSearchCap)
+                  .point;
+    }
+    tether.Add(d_tether < options.tether_clearance, position, d_tether, where, report.violations);
   };
 
   check(waypoints.front(), 0.0);

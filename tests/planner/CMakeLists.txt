@@ -17,3 +17,12 @@ marsupial_test(planner_determinism_test SOURCES determinism_test.cpp LABEL long)
 if(TARGET marsupial)
   add_dependencies(planner_determinism_test marsupial)
 endif()
+
+marsupial_test(planner_voxel_index_test SOURCES voxel_index_test.cpp DEPS marsupial::planner
+               LABEL unit)
+target_include_directories(planner_voxel_index_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
+
+marsupial_test(planner_verify_test SOURCES verify_test.cpp DEPS marsupial::planner LABEL unit)
+
+marsupial_test(planner_feasibility_test SOURCES feasibility_test.cpp DEPS marsupial::planner
+               LABEL unit)

@@ -64,7 +64,7 @@ TEST(Plan, CrossesAWallWithTheUavAndTheTetherAndPassesTheExactCheck) {
   for (const PlannedWaypoint& w : r.waypoints)
     path.push_back({w.p_WG, w.yaw_WG, w.p_WA, w.tether_length});
   const VerifyReport report =
-      VerifyPath(path, world.obstacles, world.collision, MakeVerifyOptions(scenario));
+      VerifyPath(path, world.obstacles, MakeVerifyOptions(scenario), &world.field);
   EXPECT_TRUE(report.ok()) << report.violations.front().reason;
   EXPECT_GE(report.minimum.tether, scenario.tether.clearance);
   EXPECT_GE(r.time_to_first_solution_s, 0.0);

@@ -51,14 +51,21 @@ struct FeasibilityOptions {
   double tether_clearance = 0.2;  ///< [m].
   /// Added to each clearance while planning, for the distance field's interpolation [m], >= 0.
   double margin = 0.03;
-  double min_slack_ratio = 1.005;      ///< Tether length >= ratio x straight distance.
-  double max_tether_length = 18.95;    ///< [m].
-  double weight_per_length = 0.654;    ///< Tether weight [N/m].
-  double tether_sample_spacing = 0.1;  ///< Spacing of checked catenary points [m], > 0.
-  double motion_resolution = 0.05;     ///< Spacing of checked states along a motion [m], > 0.
-  double length_tolerance = 0.005;     ///< Precision of the tether length search [m], > 0.
-  /// UGV body as a vertical cylinder around its pose point: radius [m] and height [m]; the
-  /// body starts `ugv_ground_gap` [m] above the ground (steps lower than it are driven over).
+  double min_slack_ratio = 1.005;    ///< Tether length >= ratio x straight distance.
+  double max_tether_length = 18.95;  ///< [m].
+  double weight_per_length = 0.654;  ///< Tether weight [N/m].
+  /// Spacing of checked catenary points [m], > 0: between two, the tether can come at most half
+  /// of it nearer, so it is finer than the exact check's polyline (0.1 m).
+  double tether_sample_spacing = 0.05;
+  double motion_resolution = 0.05;  ///< Spacing of checked states along a motion [m], > 0.
+  double length_tolerance = 0.005;  ///< Precision of the tether length search [m], > 0.
+  /// UGV body: a box of length x width about its pose point, held at heading `ugv_yaw` along
+  /// the whole plan (the UGV is holonomic), from `ugv_ground_gap` above the ground (steps lower
+  /// than it are driven over) to `ugv_height` [m, rad]. `ugv_radius` (the footprint's
+  /// circumradius) is what the optimiser keeps around the body's axis.
+  double ugv_length = 0.8;
+  double ugv_width = 0.6;
+  double ugv_yaw = 0.0;
   double ugv_radius = 0.5;
   double ugv_height = 1.1;
   double ugv_ground_gap = 0.1;
@@ -70,9 +77,8 @@ FeasibilityOptions MakeFeasibilityOptions(const RobotConfig& robot,
                                           const TetherConfig& tether,
                                           const PlannerConfig& planner);
 
-/// Checks states and motions against a World's distance field and ground. The outlet is placed
-/// at p_GO rotated by the UGV heading; with a heading-free state the planner uses yaw 0, exact
-/// for outlets on the UGV's vertical axis (the default).
+/// Checks states and motions against a World's distance field and ground. The UGV keeps the
+/// heading options.ugv_yaw; the outlet is at p_GO rotated by it.
 class FeasibilityChecker {
  public:
   FeasibilityChecker(const maps::World& world, const FeasibilityOptions& options);
@@ -80,8 +86,12 @@ class FeasibilityChecker {
   /// Ground height under the UGV at (x, y) [m]; `near_z` picks the level nearest below it.
   std::optional<double> GroundHeight(const Eigen::Vector2d& xy,
                                      std::optional<double> near_z = std::nullopt) const;
-  /// UGV body clearance from the field: distance from its axis minus its radius [m].
+  /// UGV body clearance from the field [m]: a lower bound of the distance from the body box (at
+  /// ugv_yaw, from ugv_ground_gap to ugv_height above the ground) to the obstacles, refined to
+  /// about 4 cm cells; at least `needed` when the body keeps it, else a value below it. The
+  /// first form takes the required clearance plus the margin.
   double UgvClearance(const Eigen::Vector3d& p_WG) const;
+  double UgvClearance(const Eigen::Vector3d& p_WG, double needed) const;
   /// UAV clearance from the field [m].
   double UavClearance(const Eigen::Vector3d& p_WA) const;
   /// Catenary points from p_WO to p_WA for length L (resting on the ground at ground_z), with

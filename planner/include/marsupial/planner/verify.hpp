@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "marsupial/maps/clearance.hpp"
+#include "marsupial/maps/distance_field.hpp"
 #include "marsupial/maps/occupancy_map.hpp"
 #include "marsupial/planner/feasibility.hpp"
 
@@ -65,11 +66,14 @@ struct VerifyReport {
 
 /// Checks every waypoint and states interpolated every options.step (positions and tether length
 /// linearly), each with its catenary, against the exact occupied voxel cubes of `obstacles`
-/// (through `collision` for the UGV body box), and every tether length against the straight
-/// outlet-to-UAV distance. Precondition: waypoints not empty.
+/// (the UGV body as its upright box at the waypoint's heading), and every tether length against
+/// the straight outlet-to-UAV distance. Clearances are searched up to 0.8 m. A distance field of
+/// the same obstacles, when given, only saves time: its exact node distances bound the true ones,
+/// so states it proves farther than the smallest clearance so far are not searched; the report is
+/// the same. Precondition: waypoints not empty.
 VerifyReport VerifyPath(const std::vector<VerifyWaypoint>& waypoints,
                         const maps::OccupancyMap& obstacles,
-                        const maps::CollisionChecker& collision,
-                        const VerifyOptions& options);
+                        const VerifyOptions& options,
+                        const maps::DistanceField* field = nullptr);
 
 }  // namespace marsupial::planner

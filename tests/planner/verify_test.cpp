@@ -1,0 +1,70 @@
+// VerifyPath: violations found and placed, and the field-assisted search giving the same report.
+#include "marsupial/planner/verify.hpp"
+
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "marsupial/maps/distance_field.hpp"
+#include "marsupial/maps/occupancy_map.hpp"
+
+namespace marsupial::planner {
+namespace {
+
+// A wall x in [1, 1.2], z in [0, 2] and a beam at z = 2.5 over x in [-2, 0].
+maps::OccupancyMap WallAndBeam() {
+  std::vector<Eigen::Vector3d> voxels;
+  for (double y = -1.975; y < 2.0; y += 0.05) {
+    for (double x = 1.025; x < 1.2; x += 0.05)
+      for (double z = 0.025; z < 2.0; z += 0.05) voxels.emplace_back(x, y, z);
+    for (double x = -1.975; x < 0.0; x += 0.05) voxels.emplace_back(x, y, 2.525);
+  }
+  return maps::OccupancyMap::FromVoxels(0.05, voxels);
+}
+
+std::vector<VerifyWaypoint> Path() {
+  return {{Eigen::Vector3d(-1.5, 0, 0), 0.0, Eigen::Vector3d(-1.5, 0, 1.6), 0.5},
+          {Eigen::Vector3d(-0.5, 0, 0), 0.0, Eigen::Vector3d(-0.2, 0.5, 1.8), 0.9},
+          {Eigen::Vector3d(0.2, 0, 0), 0.0, Eigen::Vector3d(0.45, 0.0, 1.5), 0.6}};
+}
+
+TEST(VerifyPath, FindsTheUgvAndUavTooCloseToTheWall) {
+  const maps::OccupancyMap map = WallAndBeam();
+  const VerifyReport report = VerifyPath(Path(), map, VerifyOptions{});
+  // At the end the UGV's front is at x = 0.6, 0.4 m from the wall's face, and the UAV 0.55 m
+  // from it; the beam stays farther from both.
+  EXPECT_NEAR(report.minimum.ugv, 0.4, 1e-9);
+  EXPECT_NEAR(report.minimum.uav, 0.55, 1e-9);
+  EXPECT_TRUE(report.ok()) << report.violations.front().reason;
+
+  std::vector<VerifyWaypoint> closer = Path();
+  closer.back().p_WG.x() = 0.4;  // front at 0.8: 0.2 m from the wall
+  const VerifyReport bad = VerifyPath(closer, map, VerifyOptions{});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.violations.back().kind, ViolationKind::kUgvClearance);
+  EXPECT_NEAR(bad.violations.back().worst_value, 0.2, 1e-9);
+  EXPECT_NEAR(bad.violations.back().last_waypoint, 2.0, 1e-9);
+}
+
+TEST(VerifyPath, TheDistanceFieldOnlySavesTime) {
+  const maps::OccupancyMap map = WallAndBeam();
+  const maps::DistanceField field =
+      maps::DistanceField::Build(map, {Eigen::Vector3d(-3, -3, -0.5), Eigen::Vector3d(3, 3, 3.5)});
+  for (const double end_x : {0.2, 0.4, 0.55}) {
+    std::vector<VerifyWaypoint> path = Path();
+    path.back().p_WG.x() = end_x;
+    path.back().p_WA.x() = end_x + 0.3;
+    const VerifyReport plain = VerifyPath(path, map, VerifyOptions{});
+    const VerifyReport fast = VerifyPath(path, map, VerifyOptions{}, &field);
+    EXPECT_DOUBLE_EQ(fast.minimum.uav, plain.minimum.uav);
+    EXPECT_DOUBLE_EQ(fast.minimum.ugv, plain.minimum.ugv);
+    EXPECT_DOUBLE_EQ(fast.minimum.tether, plain.minimum.tether);
+    ASSERT_EQ(fast.violations.size(), plain.violations.size());
+    for (std::size_t i = 0; i < plain.violations.size(); ++i) {
+      EXPECT_EQ(fast.violations[i].reason, plain.violations[i].reason);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace marsupial::planner
