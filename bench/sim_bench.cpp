@@ -1,99 +1,343 @@
-// Real-time factor of the whole simulator on scene "hanging": N tether elements of 0.15 m, no
-// ground, the UAV holding at 45 degrees elevation from the outlet with the tether 20 % longer
-// than the straight distance, recording at the default rates. One benchmark per backend and N.
+// Both tether backends in one run, side by side, on one core (CPU time of this process).
+//
+// Scene "hanging": the whole simulator (controllers, ODE world, recording at the default rates),
+// no ground and no map, the UGV still, N hanging elements of 0.15 m (none on the drum, drum
+// capacity raised), the UAV holding at 45 degrees elevation from the outlet where the tether is
+// 20 % longer than the straight distance. Scene "lying": flat ground, the same N, the UAV held
+// 5 m up and 5 m away, the excess tether laid straight on the ground along the UGV-to-UAV line,
+// contacts on; the backends are stepped with the UAV and UGV held (the simulator cannot start
+// with the tether on the ground), the tether recorded at the default rate.
+//
+// Each backend at its own step: ode at sim.step (1 ms, 50 iterations), exact at the step its
+// tension limit picks for the scene (ExactChain::StableStep at the scene's static tension), in
+// the whole simulator also within what the UAV's coupling to a heavy tether holds (below).
+// Counters: *_rtf (simulated / CPU seconds), exact_step_s, ratio = exact_rtf / ode_rtf, and an
+// accuracy figure per backend: the largest relative stretch of the recorded tether (polyline
+// through its joints against the deployed length) and, lying, the deepest joint below the
+// ground [m].
+#include <algorithm>
 #include <cmath>
 #include <ctime>
+#include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <benchmark/benchmark.h>
+#include <ode/ode.h>
 
 #include "marsupial/mission/input_error.hpp"
+#include "marsupial/sim/exact_chain.hpp"
 #include "marsupial/sim/model.hpp"
 #include "marsupial/sim/recorder.hpp"
 #include "marsupial/sim/simulation.hpp"
 
+#include "contact_geometry.hpp"
+#include "tether_physics.hpp"
+
 namespace {
 
+using Eigen::Vector3d;
 using marsupial::TetherBackend;
 
-void Hanging(benchmark::State& state, TetherBackend backend) {
-  const int n = static_cast<int>(state.range(0));
-  const double element = 0.15;
-  const double length = n * element;
-  const double distance = length / 1.2;
+constexpr double kElement = 0.15;
 
-  marsupial::RobotConfig robot;
+double CpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+// Largest relative stretch of a recorded tether: the polyline through the hanging joints
+// against their arc length.
+double Stretch(const std::vector<Vector3d>& joints, double arc) {
+  double polyline = 0.0;
+  for (std::size_t k = 1; k < joints.size(); ++k) polyline += (joints[k] - joints[k - 1]).norm();
+  return arc > 0.0 ? std::abs(polyline - arc) / arc : 0.0;
+}
+
+// Joints at equal arc length along the catenary of length n * element whose chord is
+// length / 1.2 at 45 degrees, from the outlet p_WO (the chords are a hair shorter than the arcs).
+std::vector<Vector3d> CatenaryJoints(int n, const Vector3d& p_WO) {
+  const double length = n * kElement;
+  const double h = length / 1.2 * std::sqrt(0.5);
+  const double v = h;
+  const double r = std::sqrt(length * length - v * v) / h;
+  double a_big = std::sqrt(6.0 * (r - 1.0));
+  for (int it = 0; it < 100; ++it) {
+    a_big -=
+        (std::log(std::sinh(a_big) / a_big) - std::log(r)) / (1.0 / std::tanh(a_big) - 1.0 / a_big);
+  }
+  const double a = h / (2.0 * a_big);
+  const double x0 = 0.5 * h - a * std::atanh(v / length);
+  const double s0 = a * std::sinh(x0 / a);
+  std::vector<Vector3d> joints;
+  for (int j = 0; j <= n; ++j) {
+    const double x = x0 + a * std::asinh((j * kElement - s0) / a);
+    joints.push_back(p_WO + Vector3d(x, 0.0, a * (std::cosh((x - x0) / a) - std::cosh(x0 / a))));
+  }
+  return joints;
+}
+
+// The step the exact backend picks for a chain settled through `joints` with both ends held,
+// rounded down to 0.1 ms.
+double ExactStep(const marsupial::TetherConfig& tether, const std::vector<Vector3d>& joints) {
+  marsupial::sim::ExactChain chain(marsupial::sim::ExactChainParamsFrom(tether), joints);
+  marsupial::sim::ChainEnd a;
+  a.p_W = joints.front();
+  marsupial::sim::ChainEnd b;
+  b.p_W = joints.back();
+  for (int i = 0; i < 200; ++i) chain.Step(chain.StableStep(), a, b);
+  return std::floor(chain.StableStep() * 1e4) / 1e4;
+}
+
+marsupial::TetherConfig SceneTether(int n) {
   marsupial::TetherConfig tether;
   tether.initial_free_elements = n;
-  tether.initial_free_element_length = element;
-  tether.element_length = element;
+  tether.initial_free_element_length = kElement;
+  tether.element_length = kElement;
   tether.coiled_elements = 0;
-  tether.max_length = length;
+  tether.max_length = n * kElement;
+  return tether;
+}
+
+// Forwards rows to a CSV recorder and measures the recorded tether's stretch.
+class MeasuringRecorder final : public marsupial::sim::Recorder {
+ public:
+  explicit MeasuringRecorder(double arc) : csv_(uav_, ugv_, events_, tether_), arc_(arc) {}
+  void Uav(const marsupial::sim::UavRow& row) override { csv_.Uav(row); }
+  void Ugv(const marsupial::sim::UgvRow& row) override { csv_.Ugv(row); }
+  void Event(const marsupial::sim::EventRow& row) override { csv_.Event(row); }
+  void Tether(double t, const std::vector<marsupial::sim::TetherJointRow>& joints) override {
+    csv_.Tether(t, joints);
+    points_.clear();
+    for (const auto& j : joints) {
+      if (!j.on_drum) points_.push_back(j.p_W);
+    }
+    stretch = std::max(stretch, Stretch(points_, arc_));
+  }
+  void Flush() override { csv_.Flush(); }
+  double stretch = 0.0;
+
+ private:
+  std::ostringstream uav_, ugv_, events_, tether_;
+  marsupial::sim::CsvRecorder csv_;
+  double arc_;
+  std::vector<Vector3d> points_;
+};
+
+struct SceneResult {
+  double rtf = 0.0;      // Simulated / CPU seconds.
+  double stretch = 0.0;  // Largest relative stretch of the recorded tether.
+  double deepest = 0.0;  // Lowest joint below the ground [m] (lying).
+  std::string error;
+};
+
+SceneResult RunHanging(int n, TetherBackend backend, double step_s, double sim_time_s) {
+  marsupial::RobotConfig robot;
+  const marsupial::TetherConfig tether = SceneTether(n);
+  const double length = n * kElement;
   robot.winch.capacity = length;
   marsupial::SimConfig sim;
   sim.backend = backend;
+  sim.step_s = step_s;
   sim.winch_mode = marsupial::WinchMode::kPtr;
   sim.uav_tolerance = 1e-9;  // Never "reached": the UAV holds its point for the whole run.
   sim.waypoint_timeout_s = 1e9;
-  sim.max_sim_time_s = n <= 100 ? 5.0 : 2.0;
+  sim.max_sim_time_s = sim_time_s;
   marsupial::sim::Model model = marsupial::sim::MakeModel(robot, tether, sim);
   model.ground_plane = false;
-
-  const Eigen::Vector3d outlet = robot.winch.p_GO;
-  const Eigen::Vector3d p_WA =
-      outlet + distance * Eigen::Vector3d(std::sqrt(0.5), 0.0, std::sqrt(0.5));
+  const Vector3d p_WA =
+      robot.winch.p_GO + length / 1.2 * Vector3d(std::sqrt(0.5), 0.0, std::sqrt(0.5));
   marsupial::Mission mission;
   mission.waypoints.push_back(
-      {.p_WG = Eigen::Vector3d::Zero(), .yaw_WG = 0.0, .p_WA = p_WA, .tether_length = length});
-
-  double sim_time = 0.0;
-  double wall_time = 0.0;
-  double cpu_time = 0.0;
-  for (auto _ : state) {
-    std::ostringstream uav, ugv, events, rows;
-    marsupial::sim::CsvRecorder recorder(uav, ugv, events, rows);
-    marsupial::sim::SimulationOptions options;
-    options.uav_start = p_WA;
-    options.deployed_length = length;
-    const std::clock_t cpu_start = std::clock();
-    try {
-      const auto summary = marsupial::sim::Simulate(model, mission, std::move(options), &recorder);
-      if (summary.status == marsupial::sim::SimStatus::kDiverged) {
-        state.SkipWithError(summary.message.c_str());
-        return;
-      }
-      sim_time += summary.sim_time_s;
-      wall_time += summary.wall_time_s;
-      cpu_time += static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-      state.SetIterationTime(summary.wall_time_s);
-    } catch (const marsupial::InputError& e) {
-      state.SkipWithError(e.what());
-      return;
-    }
+      {.p_WG = Vector3d::Zero(), .yaw_WG = 0.0, .p_WA = p_WA, .tether_length = length});
+  MeasuringRecorder recorder(length);
+  marsupial::sim::SimulationOptions options;
+  options.uav_start = p_WA;
+  options.deployed_length = length;
+  SceneResult result;
+  const double cpu_start = CpuSeconds();
+  try {
+    const auto summary = marsupial::sim::Simulate(model, mission, std::move(options), &recorder);
+    if (summary.status == marsupial::sim::SimStatus::kDiverged) result.error = summary.message;
+    result.rtf = summary.sim_time_s / (CpuSeconds() - cpu_start);
+  } catch (const marsupial::InputError& e) {
+    result.error = e.what();
   }
-  state.counters["real_time_factor"] = sim_time / wall_time;
-  // On a shared machine the process's CPU time is the steadier measure.
-  state.counters["cpu_real_time_factor"] = sim_time / cpu_time;
-  state.counters["cpu_step_ms"] = 1e3 * cpu_time / (sim_time / sim.step_s);
+  result.stretch = recorder.stretch;
+  return result;
 }
 
-void HangingOde(benchmark::State& state) { Hanging(state, TetherBackend::kOde); }
-void HangingExact(benchmark::State& state) { Hanging(state, TetherBackend::kExact); }
+// The lying scene's tether from the UAV (joint 0) to the outlet: a straight rise from the UAV to
+// a touch-down point beyond it, straight along the ground back to below the outlet, then up to
+// the outlet; consecutive joints exactly one element apart.
+std::vector<Vector3d> LyingJoints(int n, const Vector3d& p_WA, const Vector3d& p_WO, double rest) {
+  const Vector3d below(p_WO.x(), p_WO.y(), rest);
+  auto walk = [&](double touch_x, std::vector<Vector3d>* joints) {
+    const std::vector<Vector3d> path = {p_WA, Vector3d(touch_x, 0.0, rest), below, p_WO};
+    joints->assign(1, p_WA);
+    std::size_t segment = 0;
+    double along = 0.0;  // Position on path[segment] -> path[segment + 1], in [0, 1].
+    for (int k = 1; k < n; ++k) {
+      const Vector3d from = joints->back();
+      // The first point further along the path exactly one element from the last joint.
+      bool found = false;
+      while (segment + 1 < path.size() && !found) {
+        const Vector3d p0 = path[segment];
+        const Vector3d d = path[segment + 1] - p0;
+        const double a = d.squaredNorm();
+        const double b = 2.0 * d.dot(p0 - from);
+        const double c = (p0 - from).squaredNorm() - kElement * kElement;
+        const double disc = b * b - 4.0 * a * c;
+        if (disc >= 0.0) {
+          const double t = (-b + std::sqrt(disc)) / (2.0 * a);
+          if (t >= along && t <= 1.0) {
+            joints->push_back(p0 + t * d);
+            along = t;
+            found = true;
+            continue;
+          }
+        }
+        ++segment;
+        along = 0.0;
+      }
+      if (!found) return -1.0;  // The path ran out: too short.
+    }
+    return (joints->back() - p_WO).norm() - kElement;
+  };
+  // Bisection on the touch-down point: the last joint lands one element from the outlet.
+  std::vector<Vector3d> joints;
+  double lo = p_WA.x();
+  double hi = p_WA.x() + 0.5 * n * kElement;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    if (walk(mid, &joints) < 0.0) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  walk(hi, &joints);
+  joints.push_back(p_WO);
+  return joints;
+}
 
-BENCHMARK(HangingOde)
-    ->Arg(100)
-    ->Arg(300)
-    ->Arg(700)
-    ->Iterations(1)
-    ->UseManualTime()
-    ->Unit(benchmark::kSecond);
-BENCHMARK(HangingExact)
-    ->Arg(100)
-    ->Arg(300)
-    ->Arg(700)
-    ->Iterations(1)
-    ->UseManualTime()
-    ->Unit(benchmark::kSecond);
+SceneResult RunLying(int n, TetherBackend backend, double step_s, double sim_time_s) {
+  marsupial::RobotConfig robot;
+  const marsupial::TetherConfig tether = SceneTether(n);
+  const double length = n * kElement;
+  robot.winch.capacity = length;
+  marsupial::SimConfig sim;
+  sim.backend = backend;
+  sim.step_s = step_s;
+  const marsupial::sim::Model model = marsupial::sim::MakeModel(robot, tether, sim);
+  const Vector3d p_WO = robot.winch.p_GO;
+  const Vector3d p_WA = p_WO + Vector3d(5.0, 0.0, 5.0);
+
+  dInitODE2(0);
+  dWorldID world = dWorldCreate();
+  dWorldSetGravity(world, 0.0, 0.0, -marsupial::kGravity);
+  dWorldSetAutoDisableFlag(world, 0);
+  auto held_body = [&](const Vector3d& p, double mass) {
+    dBodyID body = dBodyCreate(world);
+    dMass m;
+    dMassSetSphereTotal(&m, mass, 0.3);
+    dBodySetMass(body, &m);
+    dBodySetPosition(body, p.x(), p.y(), p.z());
+    dBodySetKinematic(body);
+    return body;
+  };
+  const dBodyID ugv = held_body(Vector3d::Zero(), robot.ugv.mass);
+  const dBodyID uav = held_body(p_WA, robot.uav.mass);
+  const marsupial::sim::ContactGeometry contacts(model);
+  marsupial::sim::TetherInit init;
+  init.model = &model;
+  init.world = world;
+  init.uav = {uav, Vector3d::Zero()};
+  init.drum = {ugv, p_WO};
+  init.deployed_length = length;
+  init.p_W_joints = LyingJoints(n, p_WA, p_WO, tether.radius);
+  init.contacts = &contacts;
+
+  SceneResult result;
+  const double cpu_start = CpuSeconds();
+  {
+    auto physics = marsupial::sim::MakeTetherPhysics(backend, init);
+    const long long steps = std::llround(sim_time_s / step_s);
+    const long long tether_every = std::max(1LL, std::llround(1.0 / (sim.tether_rate_hz * step_s)));
+    std::vector<marsupial::sim::TetherJointState> hanging;
+    std::vector<Vector3d> points;
+    for (long long s = 1; s <= steps; ++s) {
+      physics->SetDeployedLength(length);
+      physics->Step(step_s);
+      if (s % tether_every != 0 && s != steps) continue;
+      if (!physics->Divergence().empty()) {
+        result.error = physics->Divergence();
+        break;
+      }
+      physics->HangingJoints(&hanging);
+      points.clear();
+      for (const auto& j : hanging) {
+        points.push_back(j.p_W);
+        result.deepest = std::min(result.deepest, j.p_W.z() - tether.radius);
+      }
+      result.stretch = std::max(result.stretch, Stretch(points, length));
+    }
+  }
+  result.rtf = sim_time_s / (CpuSeconds() - cpu_start);
+  dWorldDestroy(world);
+  return result;
+}
+
+enum class Scene { kHanging, kLying };
+
+void BothBackends(benchmark::State& state, Scene scene) {
+  const int n = static_cast<int>(state.range(0));
+  const marsupial::TetherConfig tether = SceneTether(n);
+  const Vector3d p_WO = marsupial::RobotConfig{}.winch.p_GO;
+  const double ode_step = marsupial::SimConfig{}.step_s;
+  double exact_step = 0.0;
+  if (scene == Scene::kHanging) {
+    exact_step = ExactStep(tether, CatenaryJoints(n, p_WO));
+  } else {
+    // Lying, the hanging part's tension is the highest: as for a catenary from the UAV.
+    exact_step = std::min(ExactStep(tether, CatenaryJoints(n, p_WO)),
+                          marsupial::sim::ExactChainParams{}.max_step_s);
+  }
+  // The UAV's control loop coupled to a tether heavier than itself holds only shorter steps:
+  // measured, 10 ms x (UAV mass / hanging tether mass) holds (100, 300, 700 elements: 10, 5,
+  // 2 ms), while 300 elements at 10 ms and 700 at 5 ms diverge within 1.3 s.
+  if (scene == Scene::kHanging) {
+    const double tether_mass = tether.linear_density * n * kElement;
+    const double uav_mass = marsupial::RobotConfig{}.uav.mass;
+    const double coupling = 0.01 * std::min(1.0, uav_mass / tether_mass);
+    exact_step = std::min(exact_step, std::floor(coupling * 1e4) / 1e4);
+  }
+  const double ode_time = n <= 100 ? 4.0 : 2.0;
+  const double exact_time = 20.0;
+  auto run = scene == Scene::kHanging ? RunHanging : RunLying;
+  SceneResult ode;
+  SceneResult exact;
+  for (auto _ : state) {
+    ode = run(n, TetherBackend::kOde, ode_step, ode_time);
+    exact = run(n, TetherBackend::kExact, exact_step, exact_time);
+  }
+  if (!ode.error.empty()) state.SkipWithError(("ode: " + ode.error).c_str());
+  if (!exact.error.empty()) state.SkipWithError(("exact: " + exact.error).c_str());
+  state.counters["ode_rtf"] = ode.rtf;
+  state.counters["exact_rtf"] = exact.rtf;
+  state.counters["ratio"] = ode.rtf > 0.0 ? exact.rtf / ode.rtf : 0.0;
+  state.counters["exact_step_s"] = exact_step;
+  state.counters["ode_stretch"] = ode.stretch;
+  state.counters["exact_stretch"] = exact.stretch;
+  if (scene == Scene::kLying) {
+    state.counters["ode_deepest_m"] = ode.deepest;
+    state.counters["exact_deepest_m"] = exact.deepest;
+  }
+}
+
+void Hanging(benchmark::State& state) { BothBackends(state, Scene::kHanging); }
+void Lying(benchmark::State& state) { BothBackends(state, Scene::kLying); }
+
+BENCHMARK(Hanging)->Arg(100)->Arg(300)->Arg(700)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(Lying)->Arg(100)->Arg(300)->Arg(700)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 
