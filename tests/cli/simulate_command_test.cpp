@@ -79,7 +79,8 @@ int Column(const std::vector<std::string>& header, const std::string& name) {
 struct LiveOutcome {
   bool received = false;
   bool reached = false;
-  double uav_error = 1e9;     // closest UAV distance to the commanded point while it was the target
+  bool uav_targeted = false;  // some row has the commanded point as the UAV's target
+  double uav_error = 1e9;     // closest UAV distance to the commanded point
   double ugv_error = 1e9;     // closest UGV distance to the commanded point
   double length_error = 1e9;  // closest tether length to the commanded one
 };
@@ -99,7 +100,7 @@ LiveOutcome Outcome(const std::filesystem::path& dir,
   for (const auto& row : uav) {
     const Eigen::Vector3d target(
         std::stod(row[tx]), std::stod(row[tx + 1]), std::stod(row[tx + 2]));
-    if ((target - p_WA).norm() > 1e-9) continue;
+    if ((target - p_WA).norm() < 1e-9) outcome.uav_targeted = true;
     const Eigen::Vector3d p(std::stod(row[1]), std::stod(row[2]), std::stod(row[3]));
     outcome.uav_error = std::min(outcome.uav_error, (p - p_WA).norm());
   }
@@ -125,8 +126,10 @@ void ExpectLiveTargetReached(const std::filesystem::path& dir, const ProcessResu
   const LiveOutcome outcome = Outcome(dir, kUavTarget, kUgvTarget, kLengthTarget);
   EXPECT_TRUE(outcome.received);
   EXPECT_TRUE(outcome.reached);
-  EXPECT_LT(outcome.uav_error, 0.15);
-  EXPECT_LT(outcome.ugv_error, 0.15);
+  EXPECT_TRUE(outcome.uav_targeted);
+  // Within the tolerances, plus what a robot travels between two rows (0.05 s).
+  EXPECT_LT(outcome.uav_error, 0.16);
+  EXPECT_LT(outcome.ugv_error, 0.16);
   EXPECT_LT(outcome.length_error, 0.5);
   // The mission resumed and ended at its own waypoint.
   const auto summary = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
