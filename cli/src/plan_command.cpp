@@ -199,7 +199,7 @@ ExitCode RunCampaign(const CampaignFlags& flags) {
 
   nlohmann::json all = nlohmann::json::array();
   std::cout << fmt::format(
-      "{:<12} {:>5} {:>8} {:>6} {:>7} {:>9} {:>9} {:>6} {:>8} {:>8} {:>8} {:>4}\n",
+      "{:<12} {:>5} {:>8} {:>6} {:>7} {:>9} {:>9} {:>6} {:>8} {:>8} {:>8} {:>8} {:>8} {:>4}\n",
       "map",
       "query",
       "feasible",
@@ -210,6 +210,8 @@ ExitCode RunCampaign(const CampaignFlags& flags) {
       "kept%",
       "dur_gain",
       "turn_gain",
+      "smo_gain",
+      "best_gain",
       "clr_gain",
       "viol");
   for (MapQueries& m : maps_to_run) {
@@ -221,6 +223,8 @@ ExitCode RunCampaign(const CampaignFlags& flags) {
     std::vector<double> total;
     std::vector<double> duration_gain;
     std::vector<double> turning_gain;
+    std::vector<double> smoothness_gain;
+    std::vector<double> best_gain;  // the larger of the duration and smoothness gains
     std::vector<double> clearance_gain;
     int solved = 0;
     int refused = 0;
@@ -247,7 +251,13 @@ ExitCode RunCampaign(const CampaignFlags& flags) {
         // Relative smoothness gains only where the sampled path turns at all.
         if (r.before.turning_angle > kMinTurning) {
           turning_gain.push_back(1.0 - out.turning_angle / r.before.turning_angle);
+          smoothness_gain.push_back(1.0 - out.smoothness / r.before.smoothness);
         }
+        best_gain.push_back(
+            std::max(r.before.duration_s > 0 ? 1.0 - out.duration_s / r.before.duration_s : 0.0,
+                     r.before.smoothness > 0 && r.before.turning_angle > kMinTurning
+                         ? 1.0 - out.smoothness / r.before.smoothness
+                         : 0.0));
         const double c_in =
             std::min({r.before.clearance.uav, r.before.clearance.ugv, r.before.clearance.tether});
         const double c_out = std::min({out.clearance.uav, out.clearance.ugv, out.clearance.tether});
@@ -262,7 +272,7 @@ ExitCode RunCampaign(const CampaignFlags& flags) {
     }
     std::cout << fmt::format(
         "{:<12} {:>5} {:>8} {:>6} {:>7} {:>9.3f} {:>9.3f} {:>6.0f} {:>8.3f} {:>8.3f} {:>8.3f} "
-        "{:>4}  (world {:.1f} s)\n",
+        "{:>8.3f} {:>8.3f} {:>4}  (world {:.1f} s)\n",
         m.name,
         m.queries.size(),
         m.queries.size() - static_cast<std::size_t>(refused),
@@ -273,6 +283,8 @@ ExitCode RunCampaign(const CampaignFlags& flags) {
         solved > 0 ? 100.0 * kept / solved : 0.0,
         Median(duration_gain),
         Median(turning_gain),
+        Median(smoothness_gain),
+        Median(best_gain),
         Median(clearance_gain),
         violations,
         world_s);

@@ -268,7 +268,10 @@ std::vector<Eigen::Vector3d> Ground::SurfaceVoxelCentres() const {
   return centres;
 }
 
-OccupancyMap WithoutGround(const OccupancyMap& map, const Ground& ground) {
+OccupancyMap WithoutGround(const OccupancyMap& map,
+                           const Ground& ground,
+                           double noise_height,
+                           double noise_radius) {
   OccupancyMap obstacles = map.Clone();
   const double res = map.resolution();
   for (const Eigen::Vector3d& centre : ground.SurfaceVoxelCentres()) {
@@ -280,6 +283,28 @@ OccupancyMap WithoutGround(const OccupancyMap& map, const Ground& ground) {
       p.z() -= res;
     }
   }
+  // Ground noise: occupied voxels within the band about a surface cell within `noise_radius`.
+  const int reach = static_cast<int>(std::floor(noise_radius / res + 1e-9));
+  std::vector<Eigen::Vector3d> noise;
+  if (noise_height > 0.0 && !ground.empty()) {
+    const Box& b = ground.bounds();
+    const Box band{Eigen::Vector3d(b.min.x(), b.min.y(), b.min.z() - noise_height),
+                   Eigen::Vector3d(b.max.x(), b.max.y(), b.max.z() + noise_height)};
+    obstacles.ForEachOccupiedVoxel(band, [&](const Eigen::Vector3d& c, double size) {
+      const double bottom = c.z() - 0.5 * size;
+      const double top = c.z() + 0.5 * size;
+      for (int dy = -reach; dy <= reach; ++dy) {
+        for (int dx = -reach; dx <= reach; ++dx) {
+          const std::optional<double> h = ground.HeightAt(c.x() + dx * res, c.y() + dy * res);
+          if (h && bottom >= *h - noise_height - 1e-9 && top <= *h + noise_height + 1e-9) {
+            noise.push_back(c);
+            return;
+          }
+        }
+      }
+    });
+  }
+  for (const Eigen::Vector3d& c : noise) obstacles.SetFree(c);
   obstacles.Prune();
   return obstacles;
 }

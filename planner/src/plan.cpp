@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <unordered_map>
@@ -123,6 +124,7 @@ PathFigures Figures(const Trajectory& trajectory, const VerifyReport& report) {
   }
   for (const double dt : trajectory.dt) figures.duration_s += dt;
   figures.turning_angle = TurningAngle(ugv) + TurningAngle(uav);
+  figures.smoothness = TurningCost(ugv) + TurningCost(uav);
   figures.clearance = report.minimum;
   figures.violations = report.violations.size();
   return figures;
@@ -133,6 +135,36 @@ double WorstMargin(const Clearances& c, const VerifyOptions& options) {
   double margin = std::min(c.uav - options.uav_clearance, c.tether - options.tether_clearance);
   if (options.check_ugv) margin = std::min(margin, c.ugv - options.ugv_clearance);
   return margin;
+}
+
+// input + alpha (optimised - input) per waypoint: the UGV on the ground below, lengths at least
+// the minimum slack, times at the limits; nullopt when a UGV position has no ground.
+std::optional<Trajectory> Blend(const Trajectory& input,
+                                const Trajectory& optimised,
+                                double alpha,
+                                const FeasibilityChecker& checker,
+                                const MotionLimits& limits) {
+  if (alpha >= 1.0) return optimised;
+  const FeasibilityOptions& o = checker.options();
+  Trajectory out = input;
+  for (std::size_t i = 1; i < input.points.size(); ++i) {
+    const TrajectoryPoint& a = input.points[i];
+    const TrajectoryPoint& b = optimised.points[i];
+    TrajectoryPoint& p = out.points[i];
+    const Eigen::Vector2d xy = a.p_WG.head<2>() + alpha * (b.p_WG - a.p_WG).head<2>();
+    const std::optional<double> z = checker.GroundHeight(xy, out.points[i - 1].p_WG.z());
+    if (!z) return std::nullopt;
+    p.p_WG = Eigen::Vector3d(xy.x(), xy.y(), *z);
+    p.p_WA = a.p_WA + alpha * (b.p_WA - a.p_WA);
+    const double distance = (p.p_WA - checker.Outlet(p.p_WG, o.ugv_yaw)).norm();
+    p.tether_length = std::max(a.tether_length + alpha * (b.tether_length - a.tether_length),
+                               o.min_slack_ratio * distance);
+  }
+  for (std::size_t j = 0; j < out.dt.size(); ++j) {
+    out.dt[j] = input.dt[j] + alpha * (optimised.dt[j] - input.dt[j]);
+  }
+  EnforceSpeedLimits(out, limits);
+  return out;
 }
 
 // The field check of a whole trajectory with its own tether lengths.
@@ -512,31 +544,42 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
     if (!outcome.usable) {
       result.optimization_note = "kept the sampled path: " + outcome.message;
     } else {
-      const std::vector<PlannedWaypoint> candidate = ToWaypoints(outcome.trajectory, start_yaw);
-      const VerifyReport report =
-          VerifyPath(ToVerify(candidate), world.obstacles, verify_options, &world.field);
-      const bool field_valid = TrajectoryValid(outcome.trajectory, checker);
+      // The optimised path, or failing that a step back towards the sampled one.
       const double margin_in = WorstMargin(input_report.minimum, verify_options);
-      const double margin_out = WorstMargin(report.minimum, verify_options);
-      if (!report.ok()) {
-        result.optimization_note = "kept the sampled path: the optimised one has " +
-                                   std::to_string(report.violations.size()) +
-                                   " violation(s), first: " + report.violations[0].reason;
-      } else if (!field_valid) {
-        result.optimization_note =
-            "kept the sampled path: the optimised one fails the motion check (swept tether or "
-            "drivable ground)";
-      } else if (input_report.ok() && margin_out < margin_in) {
-        result.optimization_note =
-            "kept the sampled path: the optimised one has a lower minimum "
-            "clearance margin (" +
-            Format(margin_out) + " m < " + Format(margin_in) + " m)";
-      } else {
-        output = outcome.trajectory;
-        output_waypoints = candidate;
-        output_report = report;
-        result.optimized_kept = true;
-        result.optimization_note = "optimised: " + outcome.message;
+      for (const double alpha : {1.0, 0.5, 0.25}) {
+        const std::optional<Trajectory> blended =
+            Blend(input, outcome.trajectory, alpha, checker, limits);
+        if (!blended) {
+          result.optimization_note = "kept the sampled path: the optimised one leaves the ground";
+          continue;
+        }
+        const std::vector<PlannedWaypoint> candidate = ToWaypoints(*blended, start_yaw);
+        const VerifyReport report =
+            VerifyPath(ToVerify(candidate), world.obstacles, verify_options, &world.field);
+        const double margin_out = WorstMargin(report.minimum, verify_options);
+        if (!report.ok()) {
+          result.optimization_note = "kept the sampled path: the optimised one has " +
+                                     std::to_string(report.violations.size()) +
+                                     " violation(s), first: " + report.violations[0].reason;
+        } else if (input_report.ok() && margin_out < margin_in) {
+          result.optimization_note =
+              "kept the sampled path: the optimised one has a lower minimum clearance margin (" +
+              Format(margin_out) + " m < " + Format(margin_in) + " m)";
+        } else if (!TrajectoryValid(*blended, checker)) {
+          result.optimization_note =
+              "kept the sampled path: the optimised one fails the motion check (swept tether or "
+              "drivable ground)";
+        } else {
+          output = *blended;
+          output_waypoints = candidate;
+          output_report = report;
+          result.optimized_kept = true;
+          result.optimization_note =
+              (alpha < 1.0 ? "optimised, step " + Format(alpha) + " of the solver's: "
+                           : std::string("optimised: ")) +
+              outcome.message;
+          break;
+        }
       }
     }
     result.after = Figures(output, output_report);

@@ -72,6 +72,20 @@ double TurningAngle(const std::vector<Eigen::Vector3d>& points) {
   return angle;
 }
 
+double TurningCost(const std::vector<Eigen::Vector3d>& points) {
+  std::vector<Eigen::Vector3d> kept;
+  for (const Eigen::Vector3d& p : points) {
+    if (kept.empty() || (p - kept.back()).norm() > 1e-3) kept.push_back(p);
+  }
+  double cost = 0.0;
+  for (std::size_t i = 1; i + 1 < kept.size(); ++i) {
+    const Eigen::Vector3d u = (kept[i] - kept[i - 1]).normalized();
+    const Eigen::Vector3d v = (kept[i + 1] - kept[i]).normalized();
+    cost += 1.0 - u.dot(v);
+  }
+  return cost;
+}
+
 OptimizerOutcome OptimizeTrajectory(const Trajectory& input,
                                     const maps::World& world,
                                     const DrivableField& drivable,

@@ -73,5 +73,7 @@ OptimizerOutcome OptimizeTrajectory(const Trajectory& input,
 
 /// Sum of turning angles along a polyline [rad] (steps shorter than 1 mm are skipped).
 double TurningAngle(const std::vector<Eigen::Vector3d>& points);
+/// Sum of 1 - cos(turning angle) along a polyline (steps shorter than 1 mm are skipped).
+double TurningCost(const std::vector<Eigen::Vector3d>& points);
 
 }  // namespace marsupial::planner

@@ -82,6 +82,23 @@ TEST(Ground, WithoutGroundRemovesTheFloorAndKeepsThePillar) {
   EXPECT_TRUE(obstacles.IsOccupied({-0.55, -0.55, 0.25}));
 }
 
+TEST(Ground, WithoutGroundRemovesGroundNoiseBesideTheSurface) {
+  std::vector<Eigen::Vector3d> occupied;
+  for (double x = -0.95; x < 1.0; x += 0.1) {
+    for (double y = -0.95; y < 1.0; y += 0.1) occupied.emplace_back(x, y, -0.05);
+  }
+  // A column whose floor voxel lies under a low ledge: not ground, yet its floor is noise.
+  occupied.emplace_back(0.05, 0.05, 0.25);
+  const OccupancyMap map = OccupancyMap::FromVoxels(0.1, occupied);
+  const Ground ground = Ground::Derive(map, {.ugv_height = 0.4});
+  ASSERT_FALSE(ground.IsDrivable(0.05, 0.05));
+  const OccupancyMap obstacles = WithoutGround(map, ground);
+  EXPECT_FALSE(obstacles.IsOccupied({0.05, 0.05, -0.05}));
+  EXPECT_TRUE(obstacles.IsOccupied({0.05, 0.05, 0.25}));
+  const OccupancyMap kept_noise = WithoutGround(map, ground, 0.0);
+  EXPECT_TRUE(kept_noise.IsOccupied({0.05, 0.05, -0.05}));
+}
+
 TEST(Ground, OptionsValidate) {
   EXPECT_NO_THROW(GroundOptions{}.Validate());
   EXPECT_THROW((GroundOptions{.ugv_height = 0}.Validate()), InputError);

@@ -88,7 +88,13 @@ class Ground {
 };
 
 /// The map without the ground: for every surface cell, the run of occupied voxels from its top
-/// down is removed. Used when no `<map>_obstacles.bt` is given.
-OccupancyMap WithoutGround(const OccupancyMap& map, const Ground& ground);
+/// down is removed, and so is ground noise: every occupied voxel lying within `noise_height` [m]
+/// above or below the top face of a surface cell within `noise_radius` [m] of its column
+/// (isolated returns of a scanned floor; lower than a UGV's ground gap). Used when no
+/// `<map>_obstacles.bt` is given.
+OccupancyMap WithoutGround(const OccupancyMap& map,
+                           const Ground& ground,
+                           double noise_height = 0.1,
+                           double noise_radius = 0.25);
 
 }  // namespace marsupial::maps

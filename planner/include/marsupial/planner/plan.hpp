@@ -40,10 +40,13 @@ struct PlannedWaypoint {
 
 /// Figures of one path (before or after optimisation).
 struct PathFigures {
-  double ugv_length = 0.0;         ///< [m].
-  double uav_length = 0.0;         ///< [m].
-  double duration_s = 0.0;         ///< At the speed limits [s].
-  double turning_angle = 0.0;      ///< Summed UGV + UAV turning angle [rad] (smoothness).
+  double ugv_length = 0.0;     ///< [m].
+  double uav_length = 0.0;     ///< [m].
+  double duration_s = 0.0;     ///< At the speed limits [s].
+  double turning_angle = 0.0;  ///< Summed UGV + UAV turning angle [rad].
+  /// Summed UGV + UAV 1 - cos(turning angle) per waypoint, the reference planner's smoothness
+  /// measure (sharp corners weigh more than the same turn spread over many waypoints).
+  double smoothness = 0.0;
   double min_tether_length = 0.0;  ///< [m].
   double max_tether_length = 0.0;  ///< [m].
   Clearances clearance;            ///< Minimum exact clearances [m].
