@@ -45,8 +45,8 @@ ExitCode RunEvaluate(const EvaluateFlags& flags) {
     nlohmann::json out = nlohmann::json::parse(eval::FormatMetricsJson(e.metrics, e.outcome));
     if (paper) {
       out["paper_reference"] = {{"row", paper->name},
-                      {"description", paper->description},
-                      {"figures", PaperJson(paper->figures)}};
+                                {"description", paper->description},
+                                {"figures", PaperJson(paper->figures)}};
     }
     std::cout << out.dump(2) << "\n";
   } else {
