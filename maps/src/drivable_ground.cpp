@@ -297,7 +297,16 @@ OccupancyMap WithoutGround(const OccupancyMap& map,
         for (int dx = -reach; dx <= reach; ++dx) {
           const std::optional<double> h = ground.HeightAt(c.x() + dx * res, c.y() + dy * res);
           if (h && bottom >= *h - noise_height - 1e-9 && top <= *h + noise_height + 1e-9) {
-            noise.push_back(c);
+            // Noise only when the run of occupied voxels it belongs to also ends in the band
+            // (not the foot of a pillar or a wall).
+            Eigen::Vector3d above = c + Eigen::Vector3d(0.0, 0.0, res);
+            double run_top = top;
+            while (run_top <= *h + noise_height + 1e-9 &&
+                   obstacles.Query(above) == OccupancyMap::Cell::kOccupied) {
+              run_top += res;
+              above.z() += res;
+            }
+            if (run_top <= *h + noise_height + 1e-9) noise.push_back(c);
             return;
           }
         }

@@ -88,9 +88,10 @@ class Ground {
 };
 
 /// The map without the ground: for every surface cell, the run of occupied voxels from its top
-/// down is removed, and so is ground noise: every occupied voxel lying within `noise_height` [m]
-/// above or below the top face of a surface cell within `noise_radius` [m] of its column
-/// (isolated returns of a scanned floor; lower than a UGV's ground gap). Used when no
+/// down is removed, and so is ground noise: every occupied voxel whose vertical run lies within
+/// `noise_height` [m] above or below the top face of a surface cell within `noise_radius` [m] of
+/// its column (isolated returns of a scanned floor, lower than a UGV's ground gap; the feet of
+/// taller things stay). Used when no
 /// `<map>_obstacles.bt` is given.
 OccupancyMap WithoutGround(const OccupancyMap& map,
                            const Ground& ground,
