@@ -37,6 +37,7 @@ struct SimulateFlags {
   std::string backend;
   std::string output = "simulation";
   std::string commands;
+  int waypoints = 0;
   bool realtime = false;
 };
 
@@ -72,7 +73,13 @@ ExitCode RunSimulate(const SimulateFlags& flags) {
   }
   if (flags.realtime) scenario.sim.realtime = true;
   scenario.Validate();
-  const Mission mission = LoadMission(flags.mission);
+  if (flags.waypoints < 0) {
+    throw InputError("--waypoints", std::to_string(flags.waypoints), "must be >= 0");
+  }
+  Mission mission = LoadMission(flags.mission);
+  if (flags.waypoints > 0 && flags.waypoints < static_cast<int>(mission.waypoints.size())) {
+    mission.waypoints.resize(static_cast<std::size_t>(flags.waypoints));
+  }
 
   std::optional<maps::World> world;
   if (!scenario.map.path.empty()) {
@@ -155,6 +162,10 @@ void AddSimulateCommand(CLI::App& app, CommandStatus& status) {
   command->add_option("-o,--output", flags->output, "Run folder")->capture_default_str();
   command->add_option(
       "--commands", flags->commands, "Live JSON-lines commands: - for stdin or a named pipe");
+  command
+      ->add_option(
+          "--waypoints", flags->waypoints, "Fly only the mission's first N waypoints (0: all)")
+      ->capture_default_str();
   command->add_flag("--realtime", flags->realtime, "Pace the run to the wall clock");
   command->callback([flags, &status] { status.code = RunSimulate(*flags); });
 }

@@ -186,4 +186,35 @@ TEST(SimulateCommand, ReportsABadCommandLineAsAnEventAndGoesOn) {
   EXPECT_NE(text.find("stdin:1: uav"), std::string::npos) << text;
 }
 
+TEST(SimulateCommand, FliesOnlyTheFirstWaypointsWhenAsked) {
+  const auto dir = Scratch("cli_simulate_waypoints");
+  const auto mission = dir / "two.yaml";
+  std::ofstream(mission) << R"(marsupial_ugv:
+  poses0: {pose: {position: {x: 0, y: 0, z: 0}, orientation: {x: 0, y: 0, z: 0, w: 1}}}
+  poses1: {pose: {position: {x: 0, y: 0, z: 0}, orientation: {x: 0, y: 0, z: 0, w: 1}}}
+  size: 2
+marsupial_uav:
+  poses0: {pose: {position: {x: 0.3, y: 0, z: 1.9}}}
+  poses1: {pose: {position: {x: 0.3, y: 3, z: 1.9}}}
+  size: 2
+tether:
+  length0: {length: 1.0}
+  length1: {length: 3.5}
+  size: 2
+)";
+  const ProcessResult run = RunMarsupial(
+      "simulate " + mission.string() + " --waypoints 1 -o " + (dir / "run").string(), true);
+  ASSERT_EQ(run.status, 0) << run.out;
+  EXPECT_NE(run.out.find("1 of 1 targets"), std::string::npos) << run.out;
+  std::ifstream flown(dir / "run" / "mission.yaml");
+  const std::string text((std::istreambuf_iterator<char>(flown)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.find("poses1"), std::string::npos) << text;
+
+  const ProcessResult bad = RunMarsupial(
+      "simulate " + mission.string() + " --waypoints -2 -o " + (dir / "bad").string(), true);
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("--waypoints = -2: must be >= 0"), std::string::npos) << bad.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
+}
+
 }  // namespace
