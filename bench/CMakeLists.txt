@@ -11,10 +11,10 @@ endfunction()
 
 marsupial_bench(catenary_bench SOURCES catenary_bench.cpp DEPS marsupial::catenary)
 marsupial_bench(maps_bench SOURCES maps_bench.cpp DEPS marsupial::maps)
-marsupial_bench(exact_chain_bench SOURCES exact_chain_bench.cpp DEPS marsupial::sim)
+marsupial_bench(exact_chain_bench SOURCES exact_chain_bench.cpp DEPS marsupial::sim marsupial::catenary)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 # The lying scene steps the tether backends directly (sim/src/tether_physics.hpp).
-marsupial_bench(sim_bench SOURCES sim_bench.cpp DEPS marsupial::sim PkgConfig::ODE)
+marsupial_bench(sim_bench SOURCES sim_bench.cpp DEPS marsupial::sim marsupial::catenary PkgConfig::ODE)
 target_include_directories(sim_bench PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 marsupial_bench(planner_bench SOURCES planner_bench.cpp DEPS marsupial::planner)

@@ -9,6 +9,8 @@
 
 #include "marsupial/sim/exact_chain.hpp"
 
+#include "hanging_catenary.hpp"
+
 namespace {
 
 using Eigen::Vector3d;
@@ -16,33 +18,10 @@ using marsupial::sim::ChainEnd;
 using marsupial::sim::ExactChain;
 using marsupial::sim::ExactChainParams;
 
-// Joints at equal arc length along the catenary of length n * element whose chord is
-// length / 1.2 at 45 degrees (the chords are a hair shorter than the arcs).
-std::vector<Vector3d> HangingJoints(int n, double element) {
-  const double length = n * element;
-  const double distance = length / 1.2;
-  const double h = distance * std::sqrt(0.5);
-  const double v = h;
-  const double r = std::sqrt(length * length - v * v) / h;
-  double a_big = std::sqrt(6.0 * (r - 1.0));
-  for (int it = 0; it < 100; ++it) {
-    a_big -=
-        (std::log(std::sinh(a_big) / a_big) - std::log(r)) / (1.0 / std::tanh(a_big) - 1.0 / a_big);
-  }
-  const double a = h / (2.0 * a_big);
-  const double x0 = 0.5 * h - a * std::atanh(v / length);
-  const double s0 = a * std::sinh(x0 / a);
-  std::vector<Vector3d> joints;
-  for (int j = 0; j <= n; ++j) {
-    const double x = x0 + a * std::asinh((j * element - s0) / a);
-    joints.emplace_back(x, 0.0, a * (std::cosh((x - x0) / a) - std::cosh(x0 / a)));
-  }
-  return joints;
-}
-
 void BM_ExactChainHanging(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  const std::vector<Vector3d> joints = HangingJoints(n, 0.15);
+  const std::vector<Vector3d> joints =
+      marsupial::bench::HangingCatenaryJoints(n, 0.15, Vector3d::Zero());
   ExactChain chain(ExactChainParams{}, joints);
   ChainEnd outlet;
   outlet.p_W = joints.front();

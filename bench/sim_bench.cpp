@@ -33,6 +33,7 @@
 #include "marsupial/sim/simulation.hpp"
 
 #include "contact_geometry.hpp"
+#include "hanging_catenary.hpp"
 #include "tether_physics.hpp"
 
 namespace {
@@ -50,29 +51,6 @@ double Stretch(const std::vector<Vector3d>& joints, double arc) {
   double polyline = 0.0;
   for (std::size_t k = 1; k < joints.size(); ++k) polyline += (joints[k] - joints[k - 1]).norm();
   return arc > 0.0 ? std::abs(polyline - arc) / arc : 0.0;
-}
-
-// Joints at equal arc length along the catenary of length n * element whose chord is
-// length / 1.2 at 45 degrees, from the outlet p_WO (the chords are a hair shorter than the arcs).
-std::vector<Vector3d> CatenaryJoints(int n, const Vector3d& p_WO) {
-  const double length = n * kElement;
-  const double h = length / 1.2 * std::sqrt(0.5);
-  const double v = h;
-  const double r = std::sqrt(length * length - v * v) / h;
-  double a_big = std::sqrt(6.0 * (r - 1.0));
-  for (int it = 0; it < 100; ++it) {
-    a_big -=
-        (std::log(std::sinh(a_big) / a_big) - std::log(r)) / (1.0 / std::tanh(a_big) - 1.0 / a_big);
-  }
-  const double a = h / (2.0 * a_big);
-  const double x0 = 0.5 * h - a * std::atanh(v / length);
-  const double s0 = a * std::sinh(x0 / a);
-  std::vector<Vector3d> joints;
-  for (int j = 0; j <= n; ++j) {
-    const double x = x0 + a * std::asinh((j * kElement - s0) / a);
-    joints.push_back(p_WO + Vector3d(x, 0.0, a * (std::cosh((x - x0) / a) - std::cosh(x0 / a))));
-  }
-  return joints;
 }
 
 // The step the exact backend picks for a chain settled through `joints` with both ends held,
@@ -295,11 +273,12 @@ void BothBackends(benchmark::State& state, Scene scene) {
   const double ode_step = marsupial::SimConfig{}.step_s;
   double exact_step = 0.0;
   if (scene == Scene::kHanging) {
-    exact_step = ExactStep(tether, CatenaryJoints(n, p_WO));
+    exact_step = ExactStep(tether, marsupial::bench::HangingCatenaryJoints(n, kElement, p_WO));
   } else {
     // Lying, the hanging part's tension is the highest: as for a catenary from the UAV.
-    exact_step = std::min(ExactStep(tether, CatenaryJoints(n, p_WO)),
-                          marsupial::sim::ExactChainParams{}.max_step_s);
+    exact_step =
+        std::min(ExactStep(tether, marsupial::bench::HangingCatenaryJoints(n, kElement, p_WO)),
+                 marsupial::sim::ExactChainParams{}.max_step_s);
   }
   // The UAV's control loop coupled to a tether heavier than itself holds only shorter steps:
   // measured, 10 ms x (UAV mass / hanging tether mass) holds (100, 300, 700 elements: 10, 5,
