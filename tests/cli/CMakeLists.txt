@@ -14,13 +14,13 @@ add_dependencies(cli_map_command_test marsupial)
 
 marsupial_test(cli_evaluate_command_test
   SOURCES evaluate_command_test.cpp
-  DEPS nlohmann_json::nlohmann_json
+  DEPS marsupial::mission nlohmann_json::nlohmann_json
   LABEL unit)
 add_dependencies(cli_evaluate_command_test marsupial)
 
 marsupial_test(cli_simulate_command_test
   SOURCES simulate_command_test.cpp
-  DEPS nlohmann_json::nlohmann_json Eigen3::Eigen
+  DEPS marsupial::mission nlohmann_json::nlohmann_json Eigen3::Eigen
   LABEL unit)
 add_dependencies(cli_simulate_command_test marsupial)
 

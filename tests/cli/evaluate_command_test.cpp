@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_marsupial.hpp"
+#include "uav_mission.hpp"
 
 namespace {
 
@@ -18,22 +19,8 @@ std::filesystem::path Scratch() { return marsupial::testing::ScratchDir("cli_eva
 
 // A short mission on flat ground: take off, climb to 2 m, move 1 m sideways.
 std::filesystem::path ShortMission() {
-  const auto path = Scratch() / "short.yaml";
-  std::ofstream out(path);
-  out << R"(marsupial_ugv:
-  poses0: {pose: {position: {x: 0, y: 0, z: 0}, orientation: {x: 0, y: 0, z: 0, w: 1}}}
-  poses1: {pose: {position: {x: 0, y: 0, z: 0}, orientation: {x: 0, y: 0, z: 0, w: 1}}}
-  size: 2
-marsupial_uav:
-  poses0: {pose: {position: {x: 0.3, y: 0, z: 2.0}}}
-  poses1: {pose: {position: {x: 0.3, y: 1.0, z: 2.0}}}
-  size: 2
-tether:
-  length0: {length: 1.0}
-  length1: {length: 1.5}
-  size: 2
-)";
-  return path;
+  return marsupial::testing::WriteUavMission(Scratch() / "short.yaml",
+                                             {{{0.3, 0.0, 2.0}, 1.0}, {{0.3, 1.0, 2.0}, 1.5}});
 }
 
 // One simulated run folder shared by the tests.

@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "run_marsupial.hpp"
+#include "uav_mission.hpp"
 
 namespace {
 
@@ -188,20 +189,8 @@ TEST(SimulateCommand, ReportsABadCommandLineAsAnEventAndGoesOn) {
 
 TEST(SimulateCommand, FliesOnlyTheFirstWaypointsWhenAsked) {
   const auto dir = Scratch("cli_simulate_waypoints");
-  const auto mission = dir / "two.yaml";
-  std::ofstream(mission) << R"(marsupial_ugv:
-  poses0: {pose: {position: {x: 0, y: 0, z: 0}, orientation: {x: 0, y: 0, z: 0, w: 1}}}
-  poses1: {pose: {position: {x: 0, y: 0, z: 0}, orientation: {x: 0, y: 0, z: 0, w: 1}}}
-  size: 2
-marsupial_uav:
-  poses0: {pose: {position: {x: 0.3, y: 0, z: 1.9}}}
-  poses1: {pose: {position: {x: 0.3, y: 3, z: 1.9}}}
-  size: 2
-tether:
-  length0: {length: 1.0}
-  length1: {length: 3.5}
-  size: 2
-)";
+  const auto mission = marsupial::testing::WriteUavMission(
+      dir / "two.yaml", {{{0.3, 0.0, 1.9}, 1.0}, {{0.3, 3.0, 1.9}, 3.5}});
   const ProcessResult run = RunMarsupial(
       "simulate " + mission.string() + " --waypoints 1 -o " + (dir / "run").string(), true);
   ASSERT_EQ(run.status, 0) << run.out;
