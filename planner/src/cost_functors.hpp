@@ -1,9 +1,13 @@
 // The trajectory optimiser's residuals as Ceres autodiff functors, and the field lookups they use.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <ceres/ceres.h>
 
 #include "marsupial/catenary/catenary_autodiff.hpp"
@@ -102,38 +106,102 @@ struct PointClearanceResidual {
     r[0] = Hinge(T(threshold) - d, weight);
     return true;
   }
+  /// The same at the midpoint of p0 and p1 (between two waypoints).
+  template <typename T>
+  bool operator()(const T* p0, const T* p1, T* r) const {
+    const T p[3] = {0.5 * (p0[0] + p1[0]), 0.5 * (p0[1] + p1[1]), 0.5 * (p0[2] + p1[2])};
+    return (*this)(p, r);
+  }
   ceres::CostFunctionToFunctor<1, 3> distance;
   double threshold;
   double weight;
 };
 
-/// The UGV's body axis at heights `axis_z` (fixed ground under it) kept `threshold` from the
-/// obstacles: one hinge per height.
-template <int Heights>
+/// Points on the surface of the UGV's body box, each the centre of a face patch of the given
+/// radius (the patch lies in the ball of that radius around it): a box kept `clearance` from the
+/// obstacles when every point is radius + clearance from them, since the nearest body point to
+/// an outside obstacle lies on the surface.
+struct BodyPoint {
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  ///< From the UGV's (x, y) and ground [m].
+  double radius = 0.0;                               ///< Patch radius [m].
+};
+
+/// The face patches of a box `length` (along the heading `yaw`) x `width` from `bottom` to
+/// `top` above the ground, each patch at most `spacing` along each side [m, rad].
+inline std::vector<BodyPoint> BodySurfacePoints(
+    double length, double width, double bottom, double top, double yaw, double spacing) {
+  const Eigen::Vector3d lo(-0.5 * length, -0.5 * width, bottom);
+  const Eigen::Vector3d hi(0.5 * length, 0.5 * width, top);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  std::vector<BodyPoint> points;
+  // Each face: the axis it is normal to and its side.
+  for (int axis = 0; axis < 3; ++axis) {
+    const int u = (axis + 1) % 3;
+    const int v = (axis + 2) % 3;
+    const double extent_u = hi[u] - lo[u];
+    const double extent_v = hi[v] - lo[v];
+    const int nu = std::max(1, static_cast<int>(std::ceil(extent_u / spacing - 1e-9)));
+    const int nv = std::max(1, static_cast<int>(std::ceil(extent_v / spacing - 1e-9)));
+    const double du = extent_u / nu;
+    const double dv = extent_v / nv;
+    for (const double side : {lo[axis], hi[axis]}) {
+      for (int i = 0; i < nu; ++i) {
+        for (int j = 0; j < nv; ++j) {
+          Eigen::Vector3d q;
+          q[axis] = side;
+          q[u] = lo[u] + (i + 0.5) * du;
+          q[v] = lo[v] + (j + 0.5) * dv;
+          const Eigen::Vector3d xy = R * Eigen::Vector3d(q.x(), q.y(), 0.0);
+          points.push_back({.offset = Eigen::Vector3d(xy.x(), xy.y(), q.z()),
+                            .radius = 0.5 * std::hypot(du, dv)});
+        }
+      }
+    }
+  }
+  return points;
+}
+
+/// The UGV body box at fixed ground height `z_ground`, its face patches kept `threshold` + their
+/// radius from the obstacles: one hinge per patch. The body moves with (x, y) at a fixed
+/// heading (the offsets are in the world frame).
 struct UgvClearanceResidual {
   UgvClearanceResidual(const maps::DistanceField& field,
-                       const std::array<double, Heights>& axis_z,
+                       std::vector<BodyPoint> points,
+                       double z_ground,
                        double threshold,
                        double weight)
       : distance(new FieldDistanceCost(field)),
-        axis_z(axis_z),
+        points(std::move(points)),
+        z_ground(z_ground),
         threshold(threshold),
         weight(weight) {}
+  int residuals() const { return static_cast<int>(points.size()); }
   template <typename T>
-  bool operator()(const T* ugv, T* r) const {
-    for (int k = 0; k < Heights; ++k) {
-      const T p[3] = {ugv[0], ugv[1], T(axis_z[k])};
+  bool operator()(T const* const* parameters, T* r) const {
+    const T* ugv = parameters[0];
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const Eigen::Vector3d& o = points[k].offset;
+      const T p[3] = {ugv[0] + T(o.x()), ugv[1] + T(o.y()), T(z_ground + o.z())};
       T d;
       distance(p, &d);
-      r[k] = Hinge(T(threshold) - d, weight);
+      r[k] = Hinge(T(threshold + points[k].radius) - d, weight);
     }
     return true;
   }
   ceres::CostFunctionToFunctor<1, 3> distance;
-  std::array<double, Heights> axis_z;
+  std::vector<BodyPoint> points;
+  double z_ground;
   double threshold;
   double weight;
 };
+
+/// The UGV residual as a Ceres cost function of the UGV's (x, y).
+inline ceres::CostFunction* MakeUgvClearanceCost(UgvClearanceResidual* residual) {
+  auto* cost = new ceres::DynamicAutoDiffCostFunction<UgvClearanceResidual, 4>(residual);
+  cost->AddParameterBlock(2);
+  cost->SetNumResiduals(residual->residuals());
+  return cost;
+}
 
 /// w * max(0, margin - d(x, y)) with d the distance to non-drivable ground.
 struct DrivableResidual {
@@ -224,6 +292,22 @@ struct TetherClearanceResidual {
       r[k] = Hinge(T(threshold) - d, weight);
     }
     return true;
+  }
+  /// The same halfway between two waypoints (positions and length interpolated linearly, as
+  /// the exact check interpolates them; z_ground is then the mean of their ground heights).
+  template <typename T>
+  bool operator()(const T* ugv0,
+                  const T* uav0,
+                  const T* length0,
+                  const T* ugv1,
+                  const T* uav1,
+                  const T* length1,
+                  T* r) const {
+    const T ugv[2] = {0.5 * (ugv0[0] + ugv1[0]), 0.5 * (ugv0[1] + ugv1[1])};
+    const T uav[3] = {
+        0.5 * (uav0[0] + uav1[0]), 0.5 * (uav0[1] + uav1[1]), 0.5 * (uav0[2] + uav1[2])};
+    const T length[1] = {0.5 * (length0[0] + length1[0])};
+    return (*this)(ugv, uav, length, r);
   }
   ceres::CostFunctionToFunctor<1, 3> distance;
   double z_ground;

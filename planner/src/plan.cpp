@@ -539,48 +539,75 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
     optimizer_options.p_GO =
         Eigen::AngleAxisd(options.ugv_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
         options.p_GO;
-    const OptimizerOutcome outcome =
-        OptimizeTrajectory(input, world, drivable, optimizer_options, limits, scenario.optimizer);
-    if (!outcome.usable) {
-      result.optimization_note = "kept the sampled path: " + outcome.message;
-    } else {
-      // The optimised path, or failing that a step back towards the sampled one.
-      const double margin_in = WorstMargin(input_report.minimum, verify_options);
-      for (const double alpha : {1.0, 0.5, 0.25}) {
-        const std::optional<Trajectory> blended =
-            Blend(input, outcome.trajectory, alpha, checker, limits);
-        if (!blended) {
-          result.optimization_note = "kept the sampled path: the optimised one leaves the ground";
-          continue;
-        }
-        const std::vector<PlannedWaypoint> candidate = ToWaypoints(*blended, start_yaw);
-        const VerifyReport report =
-            VerifyPath(ToVerify(candidate), world.obstacles, verify_options, &world.field);
-        const double margin_out = WorstMargin(report.minimum, verify_options);
-        if (!report.ok()) {
-          result.optimization_note = "kept the sampled path: the optimised one has " +
-                                     std::to_string(report.violations.size()) +
-                                     " violation(s), first: " + report.violations[0].reason;
-        } else if (input_report.ok() && margin_out < margin_in) {
-          result.optimization_note =
-              "kept the sampled path: the optimised one has a lower minimum clearance margin (" +
-              Format(margin_out) + " m < " + Format(margin_in) + " m)";
-        } else if (!TrajectoryValid(*blended, checker)) {
-          result.optimization_note =
-              "kept the sampled path: the optimised one fails the motion check (swept tether or "
-              "drivable ground)";
-        } else {
-          output = *blended;
-          output_waypoints = candidate;
-          output_report = report;
-          result.optimized_kept = true;
-          result.optimization_note =
-              (alpha < 1.0 ? "optimised, step " + Format(alpha) + " of the solver's: "
-                           : std::string("optimised: ")) +
-              outcome.message;
-          break;
-        }
+    // Straighten (partial shortcuts with the planner's checks), then solve.
+    const Trajectory shortcut = ShortcutTrajectory(input, checker, limits);
+    const auto find_violations = [&](const Trajectory& t) {
+      std::vector<WaypointSpan> spans;
+      for (const Violation& v :
+           VerifyPath(
+               ToVerify(ToWaypoints(t, start_yaw)), world.obstacles, verify_options, &world.field)
+               .violations) {
+        spans.push_back({.first = v.first_waypoint, .last = v.last_waypoint});
       }
+      return spans;
+    };
+    const OptimizerOutcome outcome = OptimizeTrajectory(
+        shortcut, world, drivable, optimizer_options, limits, scenario.optimizer, find_violations);
+    bool shortened = false;
+    for (std::size_t i = 0; i < input.points.size() && !shortened; ++i) {
+      shortened = shortcut.points[i].p_WG != input.points[i].p_WG ||
+                  shortcut.points[i].p_WA != input.points[i].p_WA;
+    }
+    // The optimised path, steps back towards the shortcut one, then the shortcut one: the first
+    // that passes both checks and is no worse than the sampled path is kept.
+    std::vector<double> alphas;
+    if (outcome.usable) alphas = {1.0, 0.5, 0.25};
+    if (shortened) alphas.push_back(0.0);
+    std::string why = outcome.usable ? "" : outcome.message;
+    const double margin_in = WorstMargin(input_report.minimum, verify_options);
+    for (const double alpha : alphas) {
+      const std::optional<Trajectory> blended =
+          Blend(shortcut, outcome.trajectory, alpha, checker, limits);
+      if (!blended) {
+        why = "the optimised one leaves the ground";
+        continue;
+      }
+      const std::vector<PlannedWaypoint> candidate = ToWaypoints(*blended, start_yaw);
+      const VerifyReport report =
+          VerifyPath(ToVerify(candidate), world.obstacles, verify_options, &world.field);
+      const PathFigures figures = Figures(*blended, report);
+      // Better: at least 1 % shorter in time or 0.05 less turning cost; never 1 % longer.
+      const bool better = figures.duration_s < 0.99 * result.before.duration_s ||
+                          figures.smoothness < result.before.smoothness - 0.05;
+      const double margin_out = WorstMargin(report.minimum, verify_options);
+      if (!report.ok()) {
+        why = "the optimised one has " + std::to_string(report.violations.size()) +
+              " violation(s), first: " + report.violations[0].reason;
+      } else if (figures.duration_s > 1.01 * result.before.duration_s) {
+        why = "the optimised one takes longer (" + Format(figures.duration_s) + " s > " +
+              Format(result.before.duration_s) + " s)";
+      } else if (!better && input_report.ok() && margin_out < margin_in - 0.01) {
+        why =
+            "the optimised one is no shorter or smoother and has a lower minimum clearance "
+            "margin (" +
+            Format(margin_out) + " m < " + Format(margin_in) + " m)";
+      } else if (!TrajectoryValid(*blended, checker)) {
+        why = "the optimised one fails the motion check (swept tether or drivable ground)";
+      } else {
+        output = *blended;
+        output_waypoints = candidate;
+        output_report = report;
+        result.optimized_kept = true;
+        result.optimization_note = alpha == 0.0  ? "shortcut only (" + why + ")"
+                                   : alpha < 1.0 ? "optimised, step " + Format(alpha) +
+                                                       " of the solver's: " + outcome.message
+                                                 : "optimised: " + outcome.message;
+        break;
+      }
+    }
+    if (!result.optimized_kept) {
+      result.optimization_note = why.empty() ? "kept the sampled path: nothing to shorten"
+                                             : "kept the sampled path: " + why;
     }
     result.after = Figures(output, output_report);
   } else {

@@ -5,11 +5,19 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <optional>
+#include <random>
 
 #include "cost_functors.hpp"
 
 namespace marsupial::planner {
 namespace {
+
+// Re-solves after a failed check, each aiming this much farther around the violations [m].
+constexpr int kContinuationRounds = 2;
+constexpr double kContinuationStep = 0.1;
+// The UGV body's face patches are at most this large [m].
+constexpr double kBodyPatch = 0.2;
 
 // Parameter blocks of one waypoint.
 struct Block {
@@ -86,13 +94,109 @@ double TurningCost(const std::vector<Eigen::Vector3d>& points) {
   return cost;
 }
 
-OptimizerOutcome OptimizeTrajectory(const Trajectory& input,
-                                    const maps::World& world,
-                                    const DrivableField& drivable,
-                                    const FeasibilityOptions& feasibility,
-                                    const MotionLimits& limits,
-                                    const OptimizerConfig& config,
-                                    double buffer) {
+namespace {
+
+// A waypoint as the checker sees it, with the clearances its motion checks start from.
+StateCheck AsState(const TrajectoryPoint& p, const FeasibilityChecker& checker) {
+  StateCheck s;
+  s.p_WG = p.p_WG;
+  s.p_WO = checker.Outlet(p.p_WG, checker.options().ugv_yaw);
+  s.p_WA = p.p_WA;
+  s.tether_length = p.tether_length;
+  s.clearance.ugv = checker.UgvClearance(p.p_WG);
+  s.clearance.uav = checker.UavClearance(p.p_WA);
+  return s;
+}
+
+// Fractions of the path's length covered at each of points[i..j] (0 at i, 1 at j), or nothing
+// when that stretch is straight already.
+std::optional<std::vector<double>> Fractions(const std::vector<Eigen::Vector3d>& path,
+                                             std::size_t i,
+                                             std::size_t j) {
+  std::vector<double> covered = {0.0};
+  for (std::size_t k = i + 1; k <= j; ++k) {
+    covered.push_back(covered.back() + (path[k] - path[k - 1]).norm());
+  }
+  if (covered.back() - (path[j] - path[i]).norm() < 1e-3) return std::nullopt;
+  for (double& c : covered) c /= covered.back();
+  return covered;
+}
+
+}  // namespace
+
+Trajectory ShortcutTrajectory(const Trajectory& input,
+                              const FeasibilityChecker& checker,
+                              const MotionLimits& limits,
+                              const ShortcutOptions& options) {
+  Trajectory out = input;
+  std::vector<TrajectoryPoint>& points = out.points;
+  const std::size_t n = points.size();
+  if (n < 3) return out;
+  std::vector<StateCheck> states;
+  for (const TrajectoryPoint& p : points) states.push_back(AsState(p, checker));
+  std::mt19937 rng(options.seed);
+  const int attempts =
+      std::min(options.max_attempts, options.attempts_per_waypoint * static_cast<int>(n));
+  for (int attempt = 0; attempt < attempts; ++attempt) {
+    std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+    std::size_t i = pick(rng);
+    std::size_t j = pick(rng);
+    if (i > j) std::swap(i, j);
+    if (j < i + 2) continue;
+    // Which robots move: both, the UGV, the UAV in turn.
+    const int mode = attempt % 3;
+    std::vector<Eigen::Vector3d> ugv;
+    std::vector<Eigen::Vector3d> uav;
+    for (const TrajectoryPoint& p : points) {
+      ugv.push_back(p.p_WG);
+      uav.push_back(p.p_WA);
+    }
+    const std::optional<std::vector<double>> f_ugv =
+        mode == 2 ? std::nullopt : Fractions(ugv, i, j);
+    const std::optional<std::vector<double>> f_uav =
+        mode == 1 ? std::nullopt : Fractions(uav, i, j);
+    if (!f_ugv && !f_uav) continue;
+    std::vector<StateCheck> candidate;
+    bool valid = true;
+    double z = points[i].p_WG.z();
+    for (std::size_t k = i + 1; k < j && valid; ++k) {
+      const Eigen::Vector2d xy =
+          f_ugv ? Eigen::Vector2d((ugv[i] + (*f_ugv)[k - i] * (ugv[j] - ugv[i])).head<2>())
+                : Eigen::Vector2d(ugv[k].head<2>());
+      const Eigen::Vector3d p_WA = f_uav ? uav[i] + (*f_uav)[k - i] * (uav[j] - uav[i]) : uav[k];
+      StateCheck s = checker.CheckState(xy, p_WA, z);
+      valid = s.status == StateStatus::kValid;
+      z = s.p_WG.z();
+      candidate.push_back(s);
+    }
+    if (!valid) continue;
+    for (std::size_t k = i; k < j && valid; ++k) {
+      const StateCheck& a = k == i ? states[i] : candidate[k - i - 1];
+      const StateCheck& b = k + 1 == j ? states[j] : candidate[k - i];
+      valid = checker.CheckMotion(a, b);
+    }
+    if (!valid) continue;
+    for (std::size_t k = i + 1; k < j; ++k) {
+      const StateCheck& s = candidate[k - i - 1];
+      points[k] = {.p_WG = s.p_WG, .p_WA = s.p_WA, .tether_length = s.tether_length};
+      states[k] = s;
+    }
+  }
+  out.dt = TimeAtLimits(points, limits);
+  return out;
+}
+
+namespace {
+
+// One solve; `extra` (per waypoint, or empty) is added to the clearance targets there [m].
+OptimizerOutcome Solve(const Trajectory& input,
+                       const maps::World& world,
+                       const DrivableField& drivable,
+                       const FeasibilityOptions& feasibility,
+                       const MotionLimits& limits,
+                       const OptimizerConfig& config,
+                       double buffer,
+                       const std::vector<double>& extra) {
   OptimizerOutcome outcome;
   outcome.trajectory = input;
   const std::size_t n = input.points.size();
@@ -121,8 +225,14 @@ OptimizerOutcome OptimizeTrajectory(const Trajectory& input,
   const auto add = [&](ceres::CostFunction* cost, std::vector<double*> blocks_of) {
     problem.AddResidualBlock(cost, nullptr, blocks_of);
   };
-  const double ugv_threshold =
-      feasibility.ugv_radius + feasibility.ugv_clearance + feasibility.margin + buffer;
+  const auto extra_at = [&](std::size_t i) { return extra.empty() ? 0.0 : extra[i]; };
+  const double ugv_threshold = feasibility.ugv_clearance + feasibility.margin + buffer;
+  const std::vector<BodyPoint> body = BodySurfacePoints(feasibility.ugv_length,
+                                                        feasibility.ugv_width,
+                                                        feasibility.ugv_ground_gap,
+                                                        feasibility.ugv_height,
+                                                        feasibility.ugv_yaw,
+                                                        kBodyPatch);
   const double uav_threshold = feasibility.uav_clearance + feasibility.margin + buffer;
   const double tether_threshold = feasibility.tether_clearance + feasibility.margin + buffer;
 
@@ -130,13 +240,8 @@ OptimizerOutcome OptimizeTrajectory(const Trajectory& input,
     Block& b = blocks[i];
     const double z = input.points[i].p_WG.z();
     if (w.ugv_clearance > 0.0) {
-      const double bottom = z + feasibility.ugv_ground_gap;
-      const double top = z + feasibility.ugv_height;
-      add(new ceres::AutoDiffCostFunction<UgvClearanceResidual<3>, 3, 2>(
-              new UgvClearanceResidual<3>(world.field,
-                                          {bottom, 0.5 * (bottom + top), top},
-                                          ugv_threshold,
-                                          w.ugv_clearance)),
+      add(MakeUgvClearanceCost(new UgvClearanceResidual(
+              world.field, body, z, ugv_threshold + extra_at(i), w.ugv_clearance)),
           {b.ugv.data()});
     }
     if (w.ugv_traversability > 0.0) {
@@ -145,8 +250,8 @@ OptimizerOutcome OptimizeTrajectory(const Trajectory& input,
           {b.ugv.data()});
     }
     if (w.uav_clearance > 0.0) {
-      add(new ceres::AutoDiffCostFunction<PointClearanceResidual, 1, 3>(
-              new PointClearanceResidual(world.field, uav_threshold, w.uav_clearance)),
+      add(new ceres::AutoDiffCostFunction<PointClearanceResidual, 1, 3>(new PointClearanceResidual(
+              world.field, uav_threshold + extra_at(i), w.uav_clearance)),
           {b.uav.data()});
     }
     if (w.tether_clearance > 0.0) {
@@ -154,8 +259,12 @@ OptimizerOutcome OptimizeTrajectory(const Trajectory& input,
                                           TetherClearanceResidual::kPoints,
                                           2,
                                           3,
-                                          1>(new TetherClearanceResidual(
-              world.field, z, feasibility.p_GO, tether_threshold, w.tether_clearance)),
+                                          1>(
+              new TetherClearanceResidual(world.field,
+                                          z,
+                                          feasibility.p_GO,
+                                          tether_threshold + extra_at(i),
+                                          w.tether_clearance)),
           {b.ugv.data(), b.uav.data(), b.length.data()});
     }
     if (w.tether_length > 0.0) {
@@ -172,6 +281,35 @@ OptimizerOutcome OptimizeTrajectory(const Trajectory& input,
     Block& a = blocks[j];
     Block& b = blocks[j + 1];
     double* t = &dt[j];
+    // Halfway between waypoints, where the exact check interpolates.
+    const double extra_here = std::max(extra_at(j), extra_at(j + 1));
+    if (w.uav_clearance > 0.0) {
+      add(new ceres::AutoDiffCostFunction<PointClearanceResidual, 1, 3, 3>(
+              new PointClearanceResidual(world.field, uav_threshold + extra_here, w.uav_clearance)),
+          {a.uav.data(), b.uav.data()});
+    }
+    if (w.tether_clearance > 0.0) {
+      const double z_mid = 0.5 * (input.points[j].p_WG.z() + input.points[j + 1].p_WG.z());
+      add(new ceres::AutoDiffCostFunction<TetherClearanceResidual,
+                                          TetherClearanceResidual::kPoints,
+                                          2,
+                                          3,
+                                          1,
+                                          2,
+                                          3,
+                                          1>(
+              new TetherClearanceResidual(world.field,
+                                          z_mid,
+                                          feasibility.p_GO,
+                                          tether_threshold + extra_here,
+                                          w.tether_clearance)),
+          {a.ugv.data(),
+           a.uav.data(),
+           a.length.data(),
+           b.ugv.data(),
+           b.uav.data(),
+           b.length.data()});
+    }
     if (w.ugv_equal_spacing > 0.0) {
       add(new ceres::AutoDiffCostFunction<SpacingResidual<2>, 1, 2, 2>(
               new SpacingResidual<2>{.target = ugv_spacing, .weight = w.ugv_equal_spacing}),
@@ -285,6 +423,41 @@ OptimizerOutcome OptimizeTrajectory(const Trajectory& input,
   out.dt = dt;
   EnforceSpeedLimits(out, limits);
   outcome.usable = true;
+  return outcome;
+}
+
+}  // namespace
+
+OptimizerOutcome OptimizeTrajectory(const Trajectory& input,
+                                    const maps::World& world,
+                                    const DrivableField& drivable,
+                                    const FeasibilityOptions& feasibility,
+                                    const MotionLimits& limits,
+                                    const OptimizerConfig& config,
+                                    const ViolationFinder& find_violations,
+                                    double buffer) {
+  std::vector<double> extra;
+  OptimizerOutcome outcome =
+      Solve(input, world, drivable, feasibility, limits, config, buffer, extra);
+  for (int round = 0; round < kContinuationRounds && outcome.usable && find_violations; ++round) {
+    const std::vector<WaypointSpan> spans = find_violations(outcome.trajectory);
+    if (spans.empty()) break;
+    // Aim farther around each violation (a waypoint either side of it) and solve again.
+    extra.resize(input.points.size(), 0.0);
+    for (const WaypointSpan& span : spans) {
+      const double first = std::max(0.0, std::floor(span.first) - 1.0);
+      const double last =
+          std::min(static_cast<double>(input.points.size() - 1), std::ceil(span.last) + 1.0);
+      for (auto i = static_cast<std::size_t>(first); i <= static_cast<std::size_t>(last); ++i) {
+        extra[i] += kContinuationStep;
+      }
+    }
+    OptimizerOutcome next =
+        Solve(input, world, drivable, feasibility, limits, config, buffer, extra);
+    if (!next.usable) break;
+    next.message += " (after " + std::to_string(round + 1) + " re-solve(s) aiming farther)";
+    outcome = std::move(next);
+  }
   return outcome;
 }
 

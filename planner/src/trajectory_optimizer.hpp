@@ -1,6 +1,8 @@
 // OptimizeTrajectory: Ceres least squares over waypoint positions, tether lengths and times.
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -58,18 +60,46 @@ struct OptimizerOutcome {
   std::string message;  ///< Ceres' summary line, or why the result is not usable.
 };
 
+/// Waypoints first..last (index plus fraction) where a check found a violation.
+struct WaypointSpan {
+  double first = 0.0;
+  double last = 0.0;
+};
+/// The spans where a trajectory fails a check (none: it passes).
+using ViolationFinder = std::function<std::vector<WaypointSpan>(const Trajectory&)>;
+
 /// Minimises the weighted residuals of `config` over UGV (x, y), UAV (x, y, z), tether length
 /// and segment times, keeping the first waypoint and the last UAV position fixed. The UGV's
 /// height follows the ground after the solve; lengths are clamped to their bounds and the
-/// times raised to the speed limits. `field_margin` is added to the clearances, `buffer`
-/// beyond that is what the clearance residuals aim for [m].
+/// times raised to the speed limits. The clearance residuals (at the waypoints and halfway
+/// between them) aim for the required clearance plus feasibility.margin plus `buffer` [m].
+/// When `find_violations` finds some in the result, the targets there are raised by 0.1 m and
+/// the problem solved again (twice at most): the last result is returned.
 OptimizerOutcome OptimizeTrajectory(const Trajectory& input,
                                     const maps::World& world,
                                     const DrivableField& drivable,
                                     const FeasibilityOptions& feasibility,
                                     const MotionLimits& limits,
                                     const OptimizerConfig& config,
+                                    const ViolationFinder& find_violations = {},
                                     double buffer = 0.1);
+
+/// How the trajectory is straightened before the solve.
+struct ShortcutOptions {
+  int attempts_per_waypoint = 3;  ///< Shortcut attempts per waypoint of the input, >= 0.
+  int max_attempts = 150;         ///< At most this many attempts.
+  std::uint32_t seed = 1;         ///< Seed of the pairs tried (the result is deterministic).
+};
+
+/// Partial shortcuts (Geraerts and Overmars 2007): for seeded pairs of waypoints (i, j), the UGV,
+/// the UAV or both move onto the straight line between their positions at i and j (each at the
+/// fraction of its own path it had covered), every new waypoint with its shortest feasible
+/// tether; kept when every new state and every motion passes `checker` and the moved path is
+/// shorter. The ends stay; times at the limits.
+Trajectory ShortcutTrajectory(const Trajectory& input,
+                              const FeasibilityChecker& checker,
+                              const MotionLimits& limits,
+                              const ShortcutOptions& options = {});
 
 /// Sum of turning angles along a polyline [rad] (steps shorter than 1 mm are skipped).
 double TurningAngle(const std::vector<Eigen::Vector3d>& points);

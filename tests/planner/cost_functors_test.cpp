@@ -1,7 +1,10 @@
 // ceres::GradientChecker on every residual of the trajectory optimiser.
 #include "cost_functors.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
+#include <random>
 #include <vector>
 
 #include <ceres/gradient_checker.h>
@@ -77,10 +80,43 @@ TEST_F(CostFunctors, PointClearanceResidual) {
   ExpectGradientsMatch(cost, {{0.3123, 0.2171, 1.0137}});
 }
 
+TEST_F(CostFunctors, PointClearanceResidualAtTheMidpoint) {
+  const ceres::AutoDiffCostFunction<PointClearanceResidual, 1, 3, 3> cost(
+      new PointClearanceResidual(field_, 1.5, 10.0));
+  ExpectGradientsMatch(cost, {{0.1123, 0.2171, 1.0137}, {0.5123, 0.2171, 1.2137}});
+}
+
 TEST_F(CostFunctors, UgvClearanceResidual) {
-  const ceres::AutoDiffCostFunction<UgvClearanceResidual<3>, 3, 2> cost(
-      new UgvClearanceResidual<3>(field_, {0.1137, 0.6137, 1.1137}, 1.6, 10.0));
-  ExpectGradientsMatch(cost, {{0.4123, 0.3171}});
+  const std::unique_ptr<ceres::CostFunction> cost(MakeUgvClearanceCost(new UgvClearanceResidual(
+      field_, BodySurfacePoints(0.8, 0.6, 0.1, 1.1, 0.3, 0.2), 0.0137, 0.9, 10.0)));
+  EXPECT_EQ(cost->num_residuals(), 94);
+  ExpectGradientsMatch(*cost, {{0.2123, 0.3171}});
+}
+
+TEST(BodySurfacePoints, PatchesCoverEveryFaceOfTheBox) {
+  const double yaw = 0.4;
+  const std::vector<BodyPoint> points = BodySurfacePoints(0.8, 0.6, 0.1, 1.1, yaw, 0.2);
+  ASSERT_EQ(points.size(), 94u);
+  // Every point of the box surface lies within the radius of some patch centre.
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 2000; ++trial) {
+    Eigen::Vector3d q(-0.4 + 0.8 * unit(rng), -0.3 + 0.6 * unit(rng), 0.1 + 1.0 * unit(rng));
+    // Onto a random face.
+    const int face = trial % 6;
+    const Eigen::Vector3d lo(-0.4, -0.3, 0.1);
+    const Eigen::Vector3d hi(0.4, 0.3, 1.1);
+    q[face / 2] = face % 2 == 0 ? lo[face / 2] : hi[face / 2];
+    const Eigen::Vector3d xy = R * Eigen::Vector3d(q.x(), q.y(), 0.0);
+    const Eigen::Vector3d p_world(xy.x(), xy.y(), q.z());
+    double nearest = 1e9;
+    for (const BodyPoint& b : points) {
+      nearest = std::min(nearest, (b.offset - p_world).norm() - b.radius);
+    }
+    EXPECT_LE(nearest, 1e-12) << "face " << face;
+  }
+  for (const BodyPoint& b : points) EXPECT_NEAR(b.radius, 0.5 * std::hypot(0.2, 0.2), 1e-12);
 }
 
 TEST_F(CostFunctors, DrivableResidual) {
@@ -130,6 +166,21 @@ TEST_F(CostFunctors, TetherClearanceResidualThroughTheCatenary) {
   // UGV at (-1.2, 0.1), UAV at (0.5, 0.3, 2.2), 15 % slack.
   const double d = (Eigen::Vector3d(0.5, 0.3, 2.2) - Eigen::Vector3d(-1.2, 0.1, 1.25)).norm();
   ExpectGradientsMatch(cost, {{-1.2, 0.1}, {0.5, 0.3, 2.2}, {1.15 * d}});
+}
+
+TEST_F(CostFunctors, TetherClearanceResidualHalfwayBetweenWaypoints) {
+  const ceres::AutoDiffCostFunction<TetherClearanceResidual,
+                                    TetherClearanceResidual::kPoints,
+                                    2,
+                                    3,
+                                    1,
+                                    2,
+                                    3,
+                                    1>
+      cost(new TetherClearanceResidual(field_, 0.0, Eigen::Vector3d(0, 0, 1.25), 3.0, 10.0));
+  const double d = (Eigen::Vector3d(0.5, 0.3, 2.2) - Eigen::Vector3d(-1.2, 0.1, 1.25)).norm();
+  ExpectGradientsMatch(
+      cost, {{-1.3, 0.1}, {0.4, 0.2, 2.1}, {1.12 * d}, {-1.1, 0.1}, {0.6, 0.4, 2.3}, {1.18 * d}});
 }
 
 TEST_F(CostFunctors, TetherLengthResidual) {
