@@ -31,6 +31,8 @@ constexpr double kWaypointSpacing = 0.5;
 // Goal configurations tried and kept.
 constexpr int kGoalAttempts = 400;
 constexpr std::size_t kGoalStates = 12;
+// Draws of a drivable point per random goal candidate, until one is close enough to the goal.
+constexpr int kGoalDraws = 200;
 // Longest motion the tree planners add at once [m of UGV + UAV displacement].
 constexpr double kRange = 1.5;
 
@@ -422,16 +424,20 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
     std::vector<Eigen::Vector2d> candidates = {start_xy, goal_xy};
     for (const double f : {0.25, 0.5, 0.75})
       candidates.push_back(start_xy + f * (goal_xy - start_xy));
-    const double radius = std::min(0.8 * options.max_tether_length, 6.0);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    // Random candidates on the drivable ground: the first half within 6 m of the goal, the rest
+    // anywhere within the tether's reach.
+    const double near_radius = std::min(0.8 * options.max_tether_length, 6.0);
+    const double reach = options.max_tether_length / options.min_slack_ratio;
     for (int attempt = 0; attempt < kGoalAttempts && goal_states.size() < kGoalStates; ++attempt) {
       Eigen::Vector2d xy;
       if (static_cast<std::size_t>(attempt) < candidates.size()) {
         xy = candidates[attempt];
       } else {
-        const double r = radius * std::sqrt(unit(rng));
-        const double phi = 2.0 * M_PI * unit(rng);
-        xy = goal_xy + r * Eigen::Vector2d(std::cos(phi), std::sin(phi));
+        const double radius = attempt < kGoalAttempts / 2 ? near_radius : reach;
+        for (int draw = 0; draw < kGoalDraws; ++draw) {
+          xy = world.ground.SampleDrivable(rng).head<2>();
+          if ((xy - goal_xy).norm() <= radius) break;
+        }
       }
       StateCheck goal_state = checker.CheckState(xy, goal);
       if (goal_state.status == StateStatus::kValid &&
@@ -465,6 +471,9 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
   problem.config.time_limit_s = std::max(0.01, scenario.planner.time_limit_s - Seconds(t_start));
   problem.range = kRange;
   problem.seed = static_cast<std::uint32_t>(scenario.seed ^ (scenario.seed >> 32));
+  problem.sample_ugv = [&world](std::mt19937_64& rng) -> Eigen::Vector2d {
+    return world.ground.SampleDrivable(rng).head<2>();
+  };
   problem.state_valid = [&](const JointState& s) {
     return states.Check(s).status == StateStatus::kValid;
   };

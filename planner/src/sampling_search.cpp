@@ -5,10 +5,12 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <deque>
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -37,6 +39,9 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using Clock = std::chrono::steady_clock;
+
+// Accepted states nearest the goal whose UGV positions the goal samples reuse.
+constexpr std::size_t kApproachStates = 8;
 
 JointState ToJoint(const ob::State* state) {
   const auto* compound = state->as<ob::CompoundState>();
@@ -93,16 +98,70 @@ class CallbackValidityChecker : public ob::StateValidityChecker {
   const SamplingProblem& problem_;
 };
 
+// The accepted states whose UAV is nearest the goal: the motion validator offers the far end of
+// every valid motion (a state the planner is about to add), the goal region proposes goal states
+// with their UGV positions. Safe across threads (PRM* grows its roadmap in a second one).
+class GoalApproach {
+ public:
+  GoalApproach(const Eigen::Vector3d& goal_uav, std::size_t capacity)
+      : goal_uav_(goal_uav), capacity_(capacity) {}
+
+  void Offer(const JointState& state) {
+    const double distance = (state.uav - goal_uav_).norm();
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (nearest_.size() >= capacity_ && distance >= nearest_.back().first) return;
+    // One entry per UGV position: the nearer state replaces the other.
+    for (auto it = nearest_.begin(); it != nearest_.end(); ++it) {
+      if ((it->second.ugv - state.ugv).norm() < kSameUgv) {
+        if (it->first <= distance) return;
+        nearest_.erase(it);
+        break;
+      }
+    }
+    const auto at = std::lower_bound(
+        nearest_.begin(), nearest_.end(), distance, [](const auto& entry, double d) {
+          return entry.first < d;
+        });
+    nearest_.insert(at, {distance, state});
+    if (nearest_.size() > capacity_) nearest_.pop_back();
+  }
+
+  /// The UGV positions of the recorded states, nearest first, one per call in turn.
+  std::optional<Eigen::Vector2d> NextUgv() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (nearest_.empty()) return std::nullopt;
+    return nearest_[next_++ % nearest_.size()].second.ugv;
+  }
+
+  std::size_t size() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return nearest_.size();
+  }
+
+ private:
+  // Recorded states whose UGV positions are closer than this count as one [m].
+  static constexpr double kSameUgv = 0.05;
+  Eigen::Vector3d goal_uav_;
+  std::size_t capacity_;
+  mutable std::mutex mutex_;
+  std::vector<std::pair<double, JointState>> nearest_;
+  std::size_t next_ = 0;
+};
+
 // Checks a motion as a chain of pieces so that the last valid state can be reported.
 class CallbackMotionValidator : public ob::MotionValidator {
  public:
-  CallbackMotionValidator(const ob::SpaceInformationPtr& si, const SamplingProblem& problem)
-      : ob::MotionValidator(si), problem_(problem) {}
+  CallbackMotionValidator(const ob::SpaceInformationPtr& si,
+                          const SamplingProblem& problem,
+                          GoalApproach& approach)
+      : ob::MotionValidator(si), problem_(problem), approach_(approach) {}
 
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    const bool valid = si_->isValid(s2) && problem_.motion_valid(ToJoint(s1), ToJoint(s2));
+    const JointState to = ToJoint(s2);
+    const bool valid = si_->isValid(s2) && problem_.motion_valid(ToJoint(s1), to);
     if (valid) {
       ++valid_;
+      approach_.Offer(to);
     } else {
       ++invalid_;
     }
@@ -131,35 +190,104 @@ class CallbackMotionValidator : public ob::MotionValidator {
       from = to;
     }
     ++valid_;
+    approach_.Offer(b);
     return true;
   }
 
  private:
   static constexpr double kPieceLength = 0.25;
   const SamplingProblem& problem_;
+  GoalApproach& approach_;
 };
 
-// The UAV must reach the goal; the UGV may be anywhere. Goal samples cycle through valid states.
+// Uniform UGV samples from the problem's own distribution (the drivable ground), the rest of the
+// sampler's moves (near, Gaussian) as OMPL's.
+class UgvSampler : public ob::RealVectorStateSampler {
+ public:
+  UgvSampler(const ob::StateSpace* space, const SamplingProblem& problem)
+      : ob::RealVectorStateSampler(space),
+        problem_(problem),
+        engine_(static_cast<std::uint64_t>(rng_.uniformInt(0, std::numeric_limits<int>::max()))) {}
+
+  void sampleUniform(ob::State* state) override {
+    const ob::RealVectorBounds& bounds = space_->as<ob::RealVectorStateSpace>()->getBounds();
+    auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    for (int draw = 0; draw < kDraws; ++draw) {
+      const Eigen::Vector2d xy = problem_.sample_ugv(engine_);
+      if (xy.x() >= bounds.low[0] && xy.x() <= bounds.high[0] && xy.y() >= bounds.low[1] &&
+          xy.y() <= bounds.high[1]) {
+        values[0] = xy.x();
+        values[1] = xy.y();
+        return;
+      }
+    }
+    ob::RealVectorStateSampler::sampleUniform(state);
+  }
+
+ private:
+  static constexpr int kDraws = 20;
+  const SamplingProblem& problem_;
+  std::mt19937_64 engine_;
+};
+
+// The UAV must reach the goal; the UGV may be anywhere. Goal samples alternate between the
+// given goal states and the UAV in the goal region with the UGV where an accepted state nearest
+// the goal has it (the tree's own approach, which the fixed UGV positions may not continue).
 class UavGoalRegion : public ob::GoalSampleableRegion {
  public:
-  UavGoalRegion(const ob::SpaceInformationPtr& si, const SamplingProblem& problem)
-      : ob::GoalSampleableRegion(si), problem_(problem) {
+  UavGoalRegion(const ob::SpaceInformationPtr& si,
+                const SamplingProblem& problem,
+                GoalApproach& approach)
+      : ob::GoalSampleableRegion(si), problem_(problem), approach_(approach) {
     setThreshold(problem.goal_tolerance);
   }
   double distanceGoal(const ob::State* state) const override {
     return (ToJoint(state).uav - problem_.goal_uav).norm();
   }
   void sampleGoal(ob::State* state) const override {
-    const std::size_t index = next_++ % problem_.goal_states.size();
+    if (next_++ % 2 == 1) {
+      if (const std::optional<JointState> adapted = AdaptedGoal()) {
+        FromJoint(*adapted, state);
+        return;
+      }
+    }
+    const std::size_t index = next_fixed_++ % problem_.goal_states.size();
     FromJoint(problem_.goal_states[index], state);
   }
   unsigned int maxSampleCount() const override {
-    return static_cast<unsigned int>(problem_.goal_states.size());
+    return static_cast<unsigned int>(problem_.goal_states.size() + approach_.size());
   }
 
  private:
+  // Tries the UAV at the goal, then at random points in the goal region, with the next recorded
+  // UGV position.
+  std::optional<JointState> AdaptedGoal() const {
+    const std::optional<Eigen::Vector2d> ugv = approach_.NextUgv();
+    if (!ugv) return std::nullopt;
+    JointState candidate{*ugv, problem_.goal_uav};
+    for (int attempt = 0; attempt < kAttempts; ++attempt) {
+      if (attempt > 0) {
+        Eigen::Vector3d offset;
+        do {
+          offset = Eigen::Vector3d(rng_.uniformReal(-1.0, 1.0),
+                                   rng_.uniformReal(-1.0, 1.0),
+                                   rng_.uniformReal(-1.0, 1.0));
+        } while (offset.squaredNorm() > 1.0);
+        candidate.uav = problem_.goal_uav + kInside * problem_.goal_tolerance * offset;
+      }
+      if (problem_.state_valid(candidate)) return candidate;
+    }
+    return std::nullopt;
+  }
+
+  static constexpr int kAttempts = 4;
+  // Random goal points stay this far inside the tolerance (of its radius).
+  static constexpr double kInside = 0.9;
   const SamplingProblem& problem_;
+  GoalApproach& approach_;
+  mutable ompl::RNG rng_;
   mutable std::size_t next_ = 0;
+  mutable std::size_t next_fixed_ = 0;
 };
 
 ob::PlannerPtr MakePlanner(const ob::SpaceInformationPtr& si, const SamplingProblem& problem) {
@@ -227,6 +355,11 @@ SamplingResult RunSamplingSearch(const SamplingProblem& problem) {
     ugv_bounds.setHigh(i, problem.ugv_max[i]);
   }
   ugv_space->setBounds(ugv_bounds);
+  if (problem.sample_ugv) {
+    ugv_space->setStateSamplerAllocator([&problem](const ob::StateSpace* space) {
+      return std::make_shared<UgvSampler>(space, problem);
+    });
+  }
   auto uav_space = std::make_shared<ob::RealVectorStateSpace>(3);
   ob::RealVectorBounds uav_bounds(3);
   for (int i = 0; i < 3; ++i) {
@@ -239,8 +372,9 @@ SamplingResult RunSamplingSearch(const SamplingProblem& problem) {
   space->addSubspace(uav_space, 1.0);
 
   auto si = std::make_shared<ob::SpaceInformation>(space);
+  GoalApproach approach(problem.goal_uav, kApproachStates);
   si->setStateValidityChecker(std::make_shared<CallbackValidityChecker>(si, problem));
-  si->setMotionValidator(std::make_shared<CallbackMotionValidator>(si, problem));
+  si->setMotionValidator(std::make_shared<CallbackMotionValidator>(si, problem, approach));
   si->setup();
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
@@ -249,7 +383,7 @@ SamplingResult RunSamplingSearch(const SamplingProblem& problem) {
     FromJoint(problem.start, start.get());
     pdef->addStartState(start);
   }
-  pdef->setGoal(std::make_shared<UavGoalRegion>(si, problem));
+  pdef->setGoal(std::make_shared<UavGoalRegion>(si, problem, approach));
   pdef->setOptimizationObjective(std::make_shared<WeightedPathLength>(si, problem.config));
 
   ob::PlannerPtr planner = MakePlanner(si, problem);

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,9 @@ struct SamplingProblem {
   PlannerConfig config;
   double range = 1.5;  ///< Longest motion added at once [m of UGV + UAV displacement].
   std::uint32_t seed = 1;
+  /// Draws a UGV position for uniform samples (e.g. on the drivable ground); empty: uniform in
+  /// the UGV bounds. Draws outside the bounds are drawn again.
+  std::function<Eigen::Vector2d(std::mt19937_64&)> sample_ugv;
   std::function<bool(const JointState&)> state_valid;
   std::function<bool(const JointState&, const JointState&)> motion_valid;
 };

@@ -1,6 +1,7 @@
 // End-to-end planning on small maps built in code and on a built-in world.
 #include "marsupial/planner/plan.hpp"
 
+#include <cmath>
 #include <iostream>
 #include <vector>
 
@@ -110,6 +111,43 @@ TEST(Plan, ReportsNoSolutionWhenTheWallIsTooHigh) {
   EXPECT_TRUE(r.status == PlanStatus::kNoSolution || r.status == PlanStatus::kGoalUnreachable)
       << ToString(r.status) << ": " << r.reason;
   EXPECT_TRUE(r.waypoints.empty());
+}
+
+// Drivable floor only at x < -3 (the obstacles' floor runs on), a pillar x in [-1, -0.7],
+// y in [-1, 1] up to z = 4.5 between the UGV start and the goal: every UGV position within 6 m of
+// the goal's (x, y) is off the ground, and from the start the tether to the goal hits the pillar.
+maps::World PillarWorld() {
+  std::vector<Eigen::Vector3d> occupied;
+  std::vector<Eigen::Vector3d> floor;
+  std::vector<Eigen::Vector3d> obstacles;
+  for (double x = -5.95; x < 6.0; x += 0.1) {
+    for (double y = -3.95; y < 4.0; y += 0.1) {
+      occupied.emplace_back(x, y, -0.05);
+      if (x < -3.0) floor.emplace_back(x, y, -0.05);
+      if (x > -1.0 && x < -0.7 && std::abs(y) < 1.0) {
+        for (double z = 0.05; z < 4.5; z += 0.1) {
+          occupied.emplace_back(x, y, z);
+          obstacles.emplace_back(x, y, z);
+        }
+      }
+    }
+  }
+  const maps::Box workspace{Eigen::Vector3d(-6, -4, 0), Eigen::Vector3d(6, 4, 5)};
+  return maps::MakeWorld(maps::OccupancyMap::FromVoxels(0.1, occupied),
+                         maps::OccupancyMap::FromVoxels(0.1, obstacles),
+                         maps::OccupancyMap::FromVoxels(0.1, floor),
+                         workspace);
+}
+
+TEST(Plan, FindsGoalConfigurationsWithTheUgvFarFromTheGoal) {
+  const maps::World world = PillarWorld();
+  Scenario scenario = WallScenario();
+  scenario.start.p_WG_xy = {-5.0, 0.0};
+  scenario.goal.p_WA = {3.0, 0.0, 2.0};
+  const PlanResult r = Plan(scenario, world);
+  ASSERT_EQ(r.status, PlanStatus::kSolved) << ToString(r.status) << ": " << r.reason;
+  EXPECT_LE((r.waypoints.back().p_WA - scenario.goal.p_WA).norm(), scenario.goal.tolerance + 1e-9);
+  EXPECT_GT((r.waypoints.back().p_WG.head<2>() - scenario.goal.p_WA.head<2>()).norm(), 6.0);
 }
 
 TEST(Plan, PlansTheCorridorBuiltinWorld) {

@@ -1,7 +1,9 @@
 // Tests of the OMPL layer on toy validity functions: every planner, the goal region, the cost.
 #include "sampling_search.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -99,6 +101,65 @@ TEST(RunSamplingSearch, ConvergenceStopsBeforeTheTimeLimit) {
   ASSERT_TRUE(r.solved);
   EXPECT_LT(r.planning_time_s, 19.0);
   EXPECT_GE(r.planning_time_s, r.time_to_first_solution_s + problem.config.convergence_window_s);
+}
+
+// A wall |x| < 0.5 up to the workspace top with a window |y| < 0.5, 1.5 < z < 2.5; a straight
+// "tether" from (UGV, z = 1) to the UAV must not touch the wall either, so with the UGV on the
+// near side both must thread the window.
+bool InWindowWall(const Eigen::Vector3d& p) {
+  return std::abs(p.x()) < 0.5 && !(std::abs(p.y()) < 0.5 && p.z() > 1.5 && p.z() < 2.5);
+}
+
+bool WindowValid(const JointState& s) {
+  if (InWindowWall(s.uav) || InWindowWall({s.ugv.x(), s.ugv.y(), 0.0})) return false;
+  const Eigen::Vector3d outlet(s.ugv.x(), s.ugv.y(), 1.0);
+  for (int i = 0; i <= 200; ++i) {
+    if (InWindowWall(outlet + (i / 200.0) * (s.uav - outlet))) return false;
+  }
+  return true;
+}
+
+TEST(RunSamplingSearch, ReachesTheGoalRegionWhenTheGivenGoalStatesAreOutOfReach) {
+  SamplingProblem problem = WallProblem(PlannerKind::kRrtStar);
+  problem.goal_uav = {3, 0.5, 2};
+  // The only given goal state has its UGV beyond the wall, where the UGV cannot go: the goal
+  // samples must take their UGV positions from the states the search reaches.
+  problem.goal_states = {{Eigen::Vector2d(3, 0), problem.goal_uav}};
+  problem.state_valid = WindowValid;
+  problem.motion_valid = [](const JointState& a, const JointState& b) {
+    for (int i = 0; i <= 40; ++i) {
+      const double t = i / 40.0;
+      if (!WindowValid({a.ugv + t * (b.ugv - a.ugv), a.uav + t * (b.uav - a.uav)})) return false;
+    }
+    return true;
+  };
+  ASSERT_TRUE(WindowValid(problem.start));
+  ASSERT_TRUE(WindowValid(problem.goal_states[0]));
+  const SamplingResult r = RunSamplingSearch(problem);
+  ASSERT_TRUE(r.solved);
+  EXPECT_LT((r.path.back().uav - problem.goal_uav).norm(), problem.goal_tolerance + 1e-9);
+  for (const JointState& s : r.path) EXPECT_LT(s.ugv.x(), 0.0);
+}
+
+TEST(RunSamplingSearch, DrawsUniformUgvSamplesFromTheGivenDistribution) {
+  SamplingProblem problem = WallProblem(PlannerKind::kRrtStar);
+  problem.config.stop_rule = StopRule::kIterations;
+  problem.config.iterations = 2000;
+  // UGV samples on a strip |y| <= 1 through the start: every state the search checks lies
+  // between the start and samples, so on the strip too.
+  problem.sample_ugv = [](std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> x(-5.0, -0.5);
+    std::uniform_real_distribution<double> y(-1.0, 1.0);
+    return Eigen::Vector2d(x(rng), y(rng));
+  };
+  double largest_y = 0.0;
+  problem.state_valid = [&largest_y](const JointState& s) {
+    largest_y = std::max(largest_y, std::abs(s.ugv.y()));
+    return Valid(s);
+  };
+  RunSamplingSearch(problem);
+  EXPECT_GT(largest_y, 0.2);
+  EXPECT_LE(largest_y, 1.0 + 1e-9);
 }
 
 double UgvLength(const SamplingResult& r) {
