@@ -1,20 +1,18 @@
 // Both tether backends in one run, side by side, on one core (CPU time of this process).
 //
-// Scene "hanging": the whole simulator (controllers, ODE world, recording at the default rates),
-// no ground and no map, the UGV still, N hanging elements of 0.15 m (none on the drum, drum
-// capacity raised), the UAV holding at 45 degrees elevation from the outlet where the tether is
-// 20 % longer than the straight distance. Scene "lying": flat ground, the same N, the UAV held
-// 5 m up and 5 m away, the excess tether laid straight on the ground along the UGV-to-UAV line,
-// contacts on; the backends are stepped with the UAV and UGV held (the simulator cannot start
-// with the tether on the ground), the tether recorded at the default rate.
+// Both scenes run the whole simulator (controllers, ODE world, recording at the default rates),
+// the UGV still, N elements of 0.15 m (none on the drum, drum capacity raised), the UAV holding
+// its start point, the tether at rest at start. Scene "hanging": no ground and no map, the UAV at
+// 45 degrees elevation from the outlet where the tether is 20 % longer than the straight
+// distance, the tether in its static catenary. Scene "lying": flat ground, the UAV 5 m up and
+// 5 m away, the excess tether laid straight on the ground along the UGV-to-UAV line, contacts on.
 //
 // Each backend at its own step: ode at sim.step (1 ms, 50 iterations), exact at the step its
-// tension limit picks for the scene (ExactChain::StableStep at the scene's static tension), in
-// the whole simulator also within what the UAV's coupling to a heavy tether holds (below).
-// Counters: *_rtf (simulated / CPU seconds), exact_step_s, ratio = exact_rtf / ode_rtf, and an
-// accuracy figure per backend: the largest relative stretch of the recorded tether (polyline
-// through its joints against the deployed length) and, lying, the deepest joint below the
-// ground [m].
+// tension limit picks for the scene (ExactChain::StableStep at the hanging scene's static
+// tension). Counters: *_rtf (simulated / CPU seconds), exact_step_s, ratio = exact_rtf /
+// ode_rtf, and accuracy figures per backend after the first second: the largest relative
+// stretch of the recorded tether (polyline through its joints against the deployed length) and,
+// lying, the deepest joint below the ground [m].
 #include <algorithm>
 #include <cmath>
 #include <ctime>
@@ -24,7 +22,6 @@
 #include <vector>
 
 #include <benchmark/benchmark.h>
-#include <ode/ode.h>
 
 #include "marsupial/mission/input_error.hpp"
 #include "marsupial/sim/exact_chain.hpp"
@@ -32,9 +29,7 @@
 #include "marsupial/sim/recorder.hpp"
 #include "marsupial/sim/simulation.hpp"
 
-#include "contact_geometry.hpp"
 #include "hanging_catenary.hpp"
-#include "tether_physics.hpp"
 
 namespace {
 
@@ -42,6 +37,7 @@ using Eigen::Vector3d;
 using marsupial::TetherBackend;
 
 constexpr double kElement = 0.15;
+constexpr double kSettle = 1.0;  // [s] accuracy figures from then on.
 
 double CpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
@@ -78,25 +74,31 @@ marsupial::TetherConfig SceneTether(int n) {
 // Forwards rows to a CSV recorder and measures the recorded tether's stretch.
 class MeasuringRecorder final : public marsupial::sim::Recorder {
  public:
-  explicit MeasuringRecorder(double arc) : csv_(uav_, ugv_, events_, tether_), arc_(arc) {}
+  MeasuringRecorder(double arc, double radius)
+      : csv_(uav_, ugv_, events_, tether_), arc_(arc), radius_(radius) {}
   void Uav(const marsupial::sim::UavRow& row) override { csv_.Uav(row); }
   void Ugv(const marsupial::sim::UgvRow& row) override { csv_.Ugv(row); }
   void Event(const marsupial::sim::EventRow& row) override { csv_.Event(row); }
   void Tether(double t, const std::vector<marsupial::sim::TetherJointRow>& joints) override {
     csv_.Tether(t, joints);
+    if (t < kSettle) return;
     points_.clear();
     for (const auto& j : joints) {
-      if (!j.on_drum) points_.push_back(j.p_W);
+      if (j.on_drum) continue;
+      points_.push_back(j.p_W);
+      deepest = std::min(deepest, j.p_W.z() - radius_);
     }
     stretch = std::max(stretch, Stretch(points_, arc_));
   }
   void Flush() override { csv_.Flush(); }
   double stretch = 0.0;
+  double deepest = 0.0;  // Lowest joint surface below z = 0 [m].
 
  private:
   std::ostringstream uav_, ugv_, events_, tether_;
   marsupial::sim::CsvRecorder csv_;
   double arc_;
+  double radius_;
   std::vector<Vector3d> points_;
 };
 
@@ -106,42 +108,6 @@ struct SceneResult {
   double deepest = 0.0;  // Lowest joint below the ground [m] (lying).
   std::string error;
 };
-
-SceneResult RunHanging(int n, TetherBackend backend, double step_s, double sim_time_s) {
-  marsupial::RobotConfig robot;
-  const marsupial::TetherConfig tether = SceneTether(n);
-  const double length = n * kElement;
-  robot.winch.capacity = length;
-  marsupial::SimConfig sim;
-  sim.backend = backend;
-  sim.step_s = step_s;
-  sim.winch_mode = marsupial::WinchMode::kPtr;
-  sim.uav_tolerance = 1e-9;  // Never "reached": the UAV holds its point for the whole run.
-  sim.waypoint_timeout_s = 1e9;
-  sim.max_sim_time_s = sim_time_s;
-  marsupial::sim::Model model = marsupial::sim::MakeModel(robot, tether, sim);
-  model.ground_plane = false;
-  const Vector3d p_WA =
-      robot.winch.p_GO + length / 1.2 * Vector3d(std::sqrt(0.5), 0.0, std::sqrt(0.5));
-  marsupial::Mission mission;
-  mission.waypoints.push_back(
-      {.p_WG = Vector3d::Zero(), .yaw_WG = 0.0, .p_WA = p_WA, .tether_length = length});
-  MeasuringRecorder recorder(length);
-  marsupial::sim::SimulationOptions options;
-  options.uav_start = p_WA;
-  options.deployed_length = length;
-  SceneResult result;
-  const double cpu_start = CpuSeconds();
-  try {
-    const auto summary = marsupial::sim::Simulate(model, mission, std::move(options), &recorder);
-    if (summary.status == marsupial::sim::SimStatus::kDiverged) result.error = summary.message;
-    result.rtf = summary.sim_time_s / (CpuSeconds() - cpu_start);
-  } catch (const marsupial::InputError& e) {
-    result.error = e.what();
-  }
-  result.stretch = recorder.stretch;
-  return result;
-}
 
 // The lying scene's tether from the UAV (joint 0) to the outlet: a straight rise from the UAV to
 // a touch-down point beyond it, straight along the ground back to below the outlet, then up to
@@ -197,7 +163,9 @@ std::vector<Vector3d> LyingJoints(int n, const Vector3d& p_WA, const Vector3d& p
   return joints;
 }
 
-SceneResult RunLying(int n, TetherBackend backend, double step_s, double sim_time_s) {
+enum class Scene { kHanging, kLying };
+
+SceneResult RunScene(Scene scene, int n, TetherBackend backend, double step_s, double sim_time_s) {
   marsupial::RobotConfig robot;
   const marsupial::TetherConfig tether = SceneTether(n);
   const double length = n * kElement;
@@ -205,98 +173,57 @@ SceneResult RunLying(int n, TetherBackend backend, double step_s, double sim_tim
   marsupial::SimConfig sim;
   sim.backend = backend;
   sim.step_s = step_s;
-  const marsupial::sim::Model model = marsupial::sim::MakeModel(robot, tether, sim);
+  sim.winch_mode = marsupial::WinchMode::kPtr;
+  sim.uav_tolerance = 1e-9;  // Never "reached": the UAV holds its point for the whole run.
+  sim.waypoint_timeout_s = 1e9;
+  sim.max_sim_time_s = sim_time_s;
+  marsupial::sim::Model model = marsupial::sim::MakeModel(robot, tether, sim);
   const Vector3d p_WO = robot.winch.p_GO;
-  const Vector3d p_WA = p_WO + Vector3d(5.0, 0.0, 5.0);
-
-  dInitODE2(0);
-  dWorldID world = dWorldCreate();
-  dWorldSetGravity(world, 0.0, 0.0, -marsupial::kGravity);
-  dWorldSetAutoDisableFlag(world, 0);
-  auto held_body = [&](const Vector3d& p, double mass) {
-    dBodyID body = dBodyCreate(world);
-    dMass m;
-    dMassSetSphereTotal(&m, mass, 0.3);
-    dBodySetMass(body, &m);
-    dBodySetPosition(body, p.x(), p.y(), p.z());
-    dBodySetKinematic(body);
-    return body;
-  };
-  const dBodyID ugv = held_body(Vector3d::Zero(), robot.ugv.mass);
-  const dBodyID uav = held_body(p_WA, robot.uav.mass);
-  const marsupial::sim::ContactGeometry contacts(model);
-  marsupial::sim::TetherInit init;
-  init.model = &model;
-  init.world = world;
-  init.uav = {uav, Vector3d::Zero()};
-  init.drum = {ugv, p_WO};
-  init.deployed_length = length;
-  init.p_W_joints = LyingJoints(n, p_WA, p_WO, tether.radius);
-  init.contacts = &contacts;
-
+  marsupial::sim::SimulationOptions options;
+  Vector3d p_WA;
+  if (scene == Scene::kHanging) {
+    model.ground_plane = false;
+    p_WA = p_WO + length / 1.2 * Vector3d(std::sqrt(0.5), 0.0, std::sqrt(0.5));
+  } else {
+    p_WA = p_WO + Vector3d(5.0, 0.0, 5.0);
+    options.initial_joints = LyingJoints(n, p_WA, p_WO, tether.radius);
+  }
+  options.uav_start = p_WA;
+  options.deployed_length = length;
+  marsupial::Mission mission;
+  mission.waypoints.push_back(
+      {.p_WG = Vector3d::Zero(), .yaw_WG = 0.0, .p_WA = p_WA, .tether_length = length});
+  MeasuringRecorder recorder(length, tether.radius);
   SceneResult result;
   const double cpu_start = CpuSeconds();
-  {
-    auto physics = marsupial::sim::MakeTetherPhysics(backend, init);
-    const long long steps = std::llround(sim_time_s / step_s);
-    const long long tether_every = std::max(1LL, std::llround(1.0 / (sim.tether_rate_hz * step_s)));
-    std::vector<marsupial::sim::TetherJointState> hanging;
-    std::vector<Vector3d> points;
-    for (long long s = 1; s <= steps; ++s) {
-      physics->SetDeployedLength(length);
-      physics->Step(step_s);
-      if (s % tether_every != 0 && s != steps) continue;
-      if (!physics->Divergence().empty()) {
-        result.error = physics->Divergence();
-        break;
-      }
-      physics->HangingJoints(&hanging);
-      points.clear();
-      for (const auto& j : hanging) {
-        points.push_back(j.p_W);
-        result.deepest = std::min(result.deepest, j.p_W.z() - tether.radius);
-      }
-      result.stretch = std::max(result.stretch, Stretch(points, length));
-    }
+  try {
+    const auto summary = marsupial::sim::Simulate(model, mission, std::move(options), &recorder);
+    if (summary.status == marsupial::sim::SimStatus::kDiverged) result.error = summary.message;
+    result.rtf = summary.sim_time_s / (CpuSeconds() - cpu_start);
+  } catch (const marsupial::InputError& e) {
+    result.error = e.what();
   }
-  result.rtf = sim_time_s / (CpuSeconds() - cpu_start);
-  dWorldDestroy(world);
+  result.stretch = recorder.stretch;
+  result.deepest = recorder.deepest;
   return result;
 }
-
-enum class Scene { kHanging, kLying };
 
 void BothBackends(benchmark::State& state, Scene scene) {
   const int n = static_cast<int>(state.range(0));
   const marsupial::TetherConfig tether = SceneTether(n);
   const Vector3d p_WO = marsupial::RobotConfig{}.winch.p_GO;
   const double ode_step = marsupial::SimConfig{}.step_s;
-  double exact_step = 0.0;
-  if (scene == Scene::kHanging) {
-    exact_step = ExactStep(tether, marsupial::bench::HangingCatenaryJoints(n, kElement, p_WO));
-  } else {
-    // Lying, the hanging part's tension is the highest: as for a catenary from the UAV.
-    exact_step =
-        std::min(ExactStep(tether, marsupial::bench::HangingCatenaryJoints(n, kElement, p_WO)),
-                 marsupial::sim::ExactChainParams{}.max_step_s);
-  }
-  // The UAV's control loop coupled to a tether heavier than itself holds only shorter steps:
-  // measured, 10 ms x (UAV mass / hanging tether mass) holds (100, 300, 700 elements: 10, 5,
-  // 2 ms), while 300 elements at 10 ms and 700 at 5 ms diverge within 1.3 s.
-  if (scene == Scene::kHanging) {
-    const double tether_mass = tether.linear_density * n * kElement;
-    const double uav_mass = marsupial::RobotConfig{}.uav.mass;
-    const double coupling = 0.01 * std::min(1.0, uav_mass / tether_mass);
-    exact_step = std::min(exact_step, std::floor(coupling * 1e4) / 1e4);
-  }
+  // Both scenes: the step for the hanging scene's static tension (lying, the tether's hanging
+  // part pulls less).
+  const double exact_step =
+      ExactStep(tether, marsupial::bench::HangingCatenaryJoints(n, kElement, p_WO));
   const double ode_time = n <= 100 ? 4.0 : 2.0;
   const double exact_time = 20.0;
-  auto run = scene == Scene::kHanging ? RunHanging : RunLying;
   SceneResult ode;
   SceneResult exact;
   for (auto _ : state) {
-    ode = run(n, TetherBackend::kOde, ode_step, ode_time);
-    exact = run(n, TetherBackend::kExact, exact_step, exact_time);
+    ode = RunScene(scene, n, TetherBackend::kOde, ode_step, ode_time);
+    exact = RunScene(scene, n, TetherBackend::kExact, exact_step, exact_time);
   }
   if (!ode.error.empty()) state.SkipWithError(("ode: " + ode.error).c_str());
   if (!exact.error.empty()) state.SkipWithError(("exact: " + exact.error).c_str());

@@ -9,11 +9,12 @@ marsupial_module(sim
     src/controllers.cpp
     src/exact/exact_chain.cpp
     src/exact/exact_tether.cpp
+    src/hanging_start.cpp
     src/live_command.cpp
     src/model.cpp
     src/ode_tether.cpp
     src/recorder.cpp
     src/simulation.cpp
     src/tether_physics.cpp
-  PUBLIC_DEPS Eigen3::Eigen marsupial::mission marsupial::maps
+  PUBLIC_DEPS Eigen3::Eigen marsupial::catenary marsupial::mission marsupial::maps
   PRIVATE_DEPS PkgConfig::ODE fmt::fmt nlohmann_json::nlohmann_json)

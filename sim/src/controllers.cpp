@@ -89,6 +89,8 @@ class DefaultUavController final : public UavController {
     return out;
   }
 
+  void StartHolding(const Eigen::Vector3d& f_W) override { disturbance_ = f_W; }
+
  private:
   UavConfig uav_;
   UavControllerGains gains_;

@@ -46,7 +46,7 @@ std::vector<Eigen::Vector3d> VShapeJoints(const TetherLayout& layout,
                                           const Eigen::Vector3d& p_WA,
                                           const Eigen::Vector3d& p_WO,
                                           double length) {
-  const int last = layout.LastJointWithin(length - 1e-12);
+  const int last = layout.LastHangingJoint(length);
   // The V's lowest corner sits on the joint nearest the middle of the length.
   int vertex = 0;
   for (int k = 0; k <= last; ++k) {

@@ -11,6 +11,7 @@
 
 #include "marsupial/maps/world.hpp"
 #include "marsupial/mission/input_error.hpp"
+#include "marsupial/sim/hanging_start.hpp"
 
 #include "contact_geometry.hpp"
 #include "tether_physics.hpp"
@@ -257,7 +258,32 @@ Simulation::Impl::Impl(const Model& m, const Mission& mission_in, SimulationOpti
   init.uav = {uav_body, Eigen::Vector3d::Zero()};
   init.drum = {ugv_body, model.robot.winch.p_GO};
   init.deployed_length = initial_length;
-  init.p_W_joints = VShapeJoints(layout, uav.p_WA, Outlet(), initial_length);
+  std::optional<HangingStart> hanging;
+  if (!on_platform) {
+    std::optional<double> ground_z;
+    if (model.world != nullptr) {
+      ground_z = ugv.p_WG.z();
+    } else if (model.ground_plane) {
+      ground_z = 0.0;
+    }
+    hanging = CatenaryStart(
+        layout, model.tether.linear_density, uav.p_WA, Outlet(), initial_length, ground_z);
+  }
+  if (options.initial_joints) {
+    init.p_W_joints = *options.initial_joints;
+    const std::size_t expected = layout.LastHangingJoint(initial_length) + 2;
+    if (init.p_W_joints.size() != expected || (init.p_W_joints.front() - uav.p_WA).norm() > 1e-6 ||
+        (init.p_W_joints.back() - Outlet()).norm() > 1e-6) {
+      throw InputError("initial_joints",
+                       std::to_string(init.p_W_joints.size()) + " points",
+                       "the start shape needs " + std::to_string(expected) +
+                           " points from the UAV's start to the outlet");
+    }
+  } else if (hanging) {
+    init.p_W_joints = hanging->p_W_joints;
+  } else {
+    init.p_W_joints = VShapeJoints(layout, uav.p_WA, Outlet(), initial_length);
+  }
   init.contacts = contacts.get();
   tether = MakeTetherPhysics(model.sim.backend, init);
   if (!tether) {
@@ -273,6 +299,21 @@ Simulation::Impl::Impl(const Model& m, const Mission& mission_in, SimulationOpti
   winch_controller = options.winch_controller
                          ? std::move(options.winch_controller)
                          : MakeWinchController(model.robot.winch, model.sim.gains.winch);
+  if (hanging) {
+    // Already holding: the controller knows the pull, and the UAV is tilted so that its thrust
+    // balances its weight and the pull.
+    uav_controller->StartHolding(hanging->f_W_uav);
+    const Eigen::Vector3d z_d =
+        (model.robot.uav.mass * kGravity * Eigen::Vector3d::UnitZ() - hanging->f_W_uav)
+            .normalized();
+    const Eigen::Vector3d y_d =
+        z_d.cross(Eigen::Vector3d(std::cos(yaw_uav), std::sin(yaw_uav), 0.0)).normalized();
+    Eigen::Matrix3d R_d;
+    R_d << y_d.cross(z_d), y_d, z_d;
+    uav.q_WA = Eigen::Quaterniond(R_d);
+    const dQuaternion q = {uav.q_WA.w(), uav.q_WA.x(), uav.q_WA.y(), uav.q_WA.z()};
+    dBodySetQuaternion(uav_body, q);
+  }
   uav_command.yaw = yaw_uav;
   uav_command.speed = model.robot.uav.cruise_speed;
   uav_command.p_WA = uav.p_WA;

@@ -28,8 +28,8 @@ struct TetherInit {
   TetherAnchor uav;              ///< Joint 0 of the tether sits here.
   TetherAnchor drum;             ///< The outlet: the tether leaves the drum here (on the UGV body).
   double deployed_length = 0.0;  ///< Hanging length at start [m], the arc length outlet-UAV.
-  /// Hanging physical joints k = 0..K (model->layout.joint_arc[k] <= deployed_length), UAV first,
-  /// followed by the outlet: consecutive distances equal the element lengths, the last one
+  /// Hanging physical joints k = 0..K (K = model->layout.LastHangingJoint(deployed_length)), UAV
+  /// first, followed by the outlet: consecutive distances equal the element lengths, the last one
   /// deployed_length - joint_arc[K] (> 0).
   std::vector<Eigen::Vector3d> p_W_joints;
   const ContactGeometry* contacts = nullptr;  ///< Ground and map; nullptr for none.

@@ -18,6 +18,11 @@ marsupial_test(sim_exact_tether_test
   LABEL unit)
 target_include_directories(sim_exact_tether_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 
+marsupial_test(sim_hanging_start_test
+  SOURCES hanging_start_test.cpp
+  DEPS marsupial::sim
+  LABEL unit)
+
 marsupial_test(sim_simulation_test
   SOURCES simulation_test.cpp
   DEPS marsupial::sim

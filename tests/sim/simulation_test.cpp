@@ -176,6 +176,54 @@ TEST(Simulation, LiveCommandSendsTheUavToItsPointBeforeTheMissionGoesOn) {
 }
 #pragma GCC diagnostic pop
 
+// An airborne start: the tether hangs at rest in its catenary and the UAV starts holding its
+// pull (tilted, its controller knowing the pull), so the UAV stays where it starts; a start shape
+// of the wrong size is refused.
+class AirborneStart : public ::testing::TestWithParam<TetherBackend> {};
+
+TEST_P(AirborneStart, UavHoldsItsPointFromTheFirstStep) {
+  SimConfig sim;
+  sim.backend = GetParam();
+  sim.uav_tolerance = 1e-9;
+  sim.waypoint_timeout_s = 1e9;
+  sim.max_sim_time_s = 3.0;
+  const Model model = MakeModel(RobotConfig{}, TetherConfig{}, sim);
+  const Eigen::Vector3d p_WA(6.0, 0.0, 7.25);
+  Mission mission;
+  mission.waypoints.push_back(
+      {.p_WG = {0, 0, 0}, .yaw_WG = 0.0, .p_WA = p_WA, .tether_length = 10.0});
+  SimulationOptions options;
+  options.uav_start = p_WA;
+  options.deployed_length = 10.0;
+  Simulation run(model, mission, std::move(options));
+  double drift = 0.0;
+  while (run.Step() == SimStatus::kRunning) {
+    drift = std::max(drift, (run.uav().p_WA - p_WA).norm());
+  }
+  EXPECT_EQ(run.status(), SimStatus::kTimedOut) << run.summary().message;
+  // Measured 0.9 mm (6.8 mm for a level UAV whose controller learns the pull).
+  EXPECT_LT(drift, 0.002);
+}
+
+TEST_P(AirborneStart, StartShapeOfTheWrongSizeIsRefused) {
+  SimConfig sim;
+  sim.backend = GetParam();
+  const Model model = MakeModel(RobotConfig{}, TetherConfig{}, sim);
+  Mission mission;
+  mission.waypoints.push_back(
+      {.p_WG = {0, 0, 0}, .yaw_WG = 0.0, .p_WA = {3, 0, 4}, .tether_length = 5.0});
+  SimulationOptions options;
+  options.uav_start = Eigen::Vector3d(3, 0, 4);
+  options.deployed_length = 5.0;
+  options.initial_joints = std::vector<Eigen::Vector3d>{{3, 0, 4}, {0, 0, 1.25}};
+  EXPECT_THROW(Simulation(model, mission, std::move(options)), InputError);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends,
+                         AirborneStart,
+                         ::testing::Values(TetherBackend::kOde, TetherBackend::kExact),
+                         [](const auto& info) { return std::string(EnumName(info.param)); });
+
 TEST(ParseLiveCommand, ReadsAnySubsetAndRejectsBadValues) {
   const LiveCommand c = ParseLiveCommand(R"({"ugv":[1,2],"tether":3.5})", "stdin", 4);
   EXPECT_FALSE(c.p_WA);

@@ -56,6 +56,9 @@ class ExactTether final : public TetherPhysics {
 
  private:
   ChainEnd EndOf(const TetherAnchor& anchor, bool free) const;
+  // One chain solve and one world step of h [s], the winch at `fraction` of the step's change
+  // towards `target` [m] by its end.
+  void SubStep(double h, double target, double fraction);
 
   const Model* model_ = nullptr;
   dWorldID world_ = nullptr;
@@ -65,6 +68,7 @@ class ExactTether final : public TetherPhysics {
   std::unique_ptr<ExactChain> chain_;
   double target_length_ = 0.0;
   double winch_length_ = 0.0;  // The length the winch has paid out [m].
+  double winch_start_ = 0.0;   // The winch's length at the start of the step [m].
   std::vector<ChainContact> chain_contacts_;
   std::vector<ContactCache> caches_;  // By element index from the UAV.
   std::vector<ContactBox> boxes_;
@@ -81,7 +85,8 @@ ExactTether::ExactTether(const TetherInit& init)
       drum_(init.drum),
       contacts_(init.contacts),
       target_length_(init.deployed_length),
-      winch_length_(init.deployed_length) {
+      winch_length_(init.deployed_length),
+      winch_start_(init.deployed_length) {
   // The chain runs from the outlet (end A, where it pays out) to the UAV (end B).
   std::vector<Eigen::Vector3d> joints(init.p_W_joints.rbegin(), init.p_W_joints.rend());
   ExactChainParams params = ExactChainParamsFrom(model_->tether);
@@ -122,22 +127,47 @@ ChainEnd ExactTether::EndOf(const TetherAnchor& anchor, bool free) const {
 }
 
 void ExactTether::Step(double dt) {
+  // The chain's stability limit may be shorter than the simulator's step: the world then moves
+  // in as many equal sub-steps, the UAV under the controllers' force and torque of the step and
+  // the tether's end force of each sub-step, so the UAV and the chain's end move together.
+  const int substeps = std::max(1, static_cast<int>(std::ceil(dt / chain_->StableStep() - 1e-9)));
+  const double h = dt / substeps;
+  const Eigen::Vector3d uav_force = ToEigen(dBodyGetForce(uav_.body));
+  const Eigen::Vector3d uav_torque = ToEigen(dBodyGetTorque(uav_.body));
+  const double target = std::clamp(target_length_, 0.0, model_->layout.total_length());
+  Eigen::Vector3d impulse_uav = Eigen::Vector3d::Zero();
+  Eigen::Vector3d impulse_drum = Eigen::Vector3d::Zero();
+  for (int s = 0; s < substeps; ++s) {
+    if (s > 0) {
+      dBodyAddForce(uav_.body, uav_force.x(), uav_force.y(), uav_force.z());
+      dBodyAddTorque(uav_.body, uav_torque.x(), uav_torque.y(), uav_torque.z());
+    }
+    SubStep(h, target, (s + 1.0) / substeps);
+    impulse_uav += h * uav_force_;
+    impulse_drum += h * drum_force_;
+    if (!divergence_.empty()) break;
+  }
+  uav_force_ = impulse_uav / dt;
+  drum_force_ = impulse_drum / dt;
+}
+
+void ExactTether::SubStep(double h, double target, double fraction) {
   // Ends: the outlet moves with the (kinematic) UGV; the UAV is free unless joined to something.
   const bool uav_free = dBodyGetNumJoints(uav_.body) == 0 && !dBodyIsKinematic(uav_.body);
   const ChainEnd drum = EndOf(drum_, false);
   const ChainEnd uav = EndOf(uav_, uav_free);
-  const double layout_length = model_->layout.total_length();
-  double target = std::clamp(target_length_, 0.0, layout_length);
   // A winch cannot reel in past taut against an end that cannot move.
   if (!uav_free) target = std::max(target, (uav.p_W - drum.p_W).norm() + 1e-3);
-  // The winch's rate, plus a slow, bounded correction of what the chain has drifted from the
-  // winch's length (a merge at the outlet drops the kink it removes): the chain's length
-  // follows the winch's without a jump.
+  // The winch's length along the step, linear in time, plus a slow, bounded correction of what
+  // the chain has drifted from it (a merge at the outlet drops the kink it removes): the chain's
+  // length follows the winch's without a jump.
+  const double winch_next = winch_start_ + fraction * (target - winch_start_);
   const double drift = winch_length_ - chain_->length();
   const double correction =
       std::clamp(drift / kLengthTimeConstant, -kMaxLengthCorrection, kMaxLengthCorrection);
-  const double payout = (target - winch_length_) / dt + correction;
-  winch_length_ = target;
+  const double payout = (winch_next - winch_length_) / h + correction;
+  winch_length_ = winch_next;
+  if (fraction >= 1.0) winch_start_ = winch_length_;
   chain_contacts_.clear();
   if (contacts_ != nullptr) {
     FindChainContacts(*chain_,
@@ -149,7 +179,7 @@ void ExactTether::Step(double dt) {
                       &chain_contacts_);
   }
   const ChainStepResult r =
-      chain_->Step(dt, drum, uav, payout, chain_contacts_, model_->tether.friction);
+      chain_->Step(h, drum, uav, payout, chain_contacts_, model_->tether.friction);
   contact_count_ = r.contacts;
   uav_force_ = r.f_W_b;
   drum_force_ = r.f_W_a;
@@ -166,13 +196,13 @@ void ExactTether::Step(double dt) {
       divergence_ = why.str();
     }
   }
-  // The UAV feels the tether's mean force over the step at its anchor; the kinematic UGV does
-  // not move from it.
+  // The UAV feels the tether's mean force over the sub-step at its anchor; the kinematic UGV
+  // does not move from it.
   const Eigen::Vector3d p = uav.p_W;
   if (uav_free)
     dBodyAddForceAtPos(
         uav_.body, uav_force_.x(), uav_force_.y(), uav_force_.z(), p.x(), p.y(), p.z());
-  dWorldQuickStep(world_, dt);
+  dWorldQuickStep(world_, h);
 }
 
 void ExactTether::HangingJoints(std::vector<TetherJointState>* joints) const {
@@ -182,7 +212,9 @@ void ExactTether::HangingJoints(std::vector<TetherJointState>* joints) const {
   const TetherLayout& layout = model_->layout;
   const ExactChain& chain = *chain_;
   const int n = chain.size();
-  const double length = chain.length();
+  // The winch's length decides which joints hang; the chain's own length follows it within a
+  // fraction of a millimetre (a start shape's chords, merges at the outlet).
+  const double length = std::max(chain.length(), winch_length_);
   int j = n;           // Chain joint at the UAV side of the current element.
   double arc_j = 0.0;  // Its arc length from the UAV.
   for (std::size_t k = 0; k < layout.joint_arc.size(); ++k) {

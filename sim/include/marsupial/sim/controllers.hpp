@@ -50,6 +50,9 @@ class UavController {
                               const UavCommand& command,
                               double max_thrust,
                               double dt) = 0;
+  /// Starts the controller's estimate of the external force on the UAV at f_W [N] (a UAV that
+  /// already holds a hanging tether); by default the estimate starts at zero.
+  virtual void StartHolding(const Eigen::Vector3d& f_W) { (void)f_W; }
 };
 
 /// Ground truth of the UGV G.

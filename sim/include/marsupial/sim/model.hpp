@@ -25,6 +25,9 @@ struct TetherLayout {
   double total_length() const { return joint_arc.empty() ? 0.0 : joint_arc.back(); }
   /// Index of the last joint with arc length <= s.
   int LastJointWithin(double s) const;
+  /// The last physical joint hanging from the UAV when `length` [m] is out: arc length short of
+  /// it by more than 1e-9 m (a joint closer to the outlet is the outlet).
+  int LastHangingJoint(double length) const { return LastJointWithin(length - 1e-9); }
 };
 
 /// The layout of `tether`: initial_free_elements of initial_free_element_length, then
@@ -49,8 +52,8 @@ Model MakeModel(const RobotConfig& robot,
                 const maps::World* world = nullptr);
 
 /// Joint positions for a tether of `length` hanging from p_WA (joint 0) to the outlet p_WO in a
-/// V in the vertical plane through both ends: the physical joints k with layout.joint_arc[k] <=
-/// length, then the outlet. Precondition: length >= |p_WA - p_WO|.
+/// V in the vertical plane through both ends: the physical joints k <= LastHangingJoint(length),
+/// then the outlet. Precondition: length >= |p_WA - p_WO|.
 std::vector<Eigen::Vector3d> VShapeJoints(const TetherLayout& layout,
                                           const Eigen::Vector3d& p_WA,
                                           const Eigen::Vector3d& p_WO,

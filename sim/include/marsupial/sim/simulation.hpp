@@ -46,6 +46,10 @@ struct SimulationOptions {
   /// Hanging tether at start [m]; default the initial free elements (raised to 1.05 x the
   /// outlet-to-UAV distance when that is longer).
   std::optional<double> deployed_length;
+  /// Tether shape at start, at rest: the physical joints k <= LastHangingJoint of the hanging
+  /// length (joint 0 at the UAV's start), then the outlet. Default: for an airborne UAV the
+  /// static catenary (CatenaryStart), else a V (VShapeJoints).
+  std::optional<std::vector<Eigen::Vector3d>> initial_joints;
   std::unique_ptr<UavController> uav_controller;      ///< Null: the default controller.
   std::unique_ptr<UgvController> ugv_controller;      ///< Null: the default controller.
   std::unique_ptr<WinchController> winch_controller;  ///< Null: the default controller.
