@@ -169,7 +169,7 @@ void ExactTether::SubStep(double h, double target, double fraction) {
   winch_length_ = winch_next;
   if (fraction >= 1.0) winch_start_ = winch_length_;
   chain_contacts_.clear();
-  if (contacts_ != nullptr) {
+  if (contacts_ != nullptr && (contacts_->plane_z() || contacts_->has_map())) {
     FindChainContacts(*chain_,
                       *contacts_,
                       model_->tether.radius,
