@@ -21,6 +21,40 @@ constexpr int kMaxTetherPoints = 400;
 // The UGV body's field bound is refined down to cells this size [m].
 constexpr double kUgvFinestCell = 0.04;
 
+// Clearance beyond `required` along a catenary at points at most `spacing` apart in arclength,
+// stepping farther where the clearance excess allows (a point at arclength Δs from a checked one is
+// within Δs of it, and the distance changes no faster): the smallest excess at the checked points
+// when all keep it, else the (negative) excess of the first that does not.
+double TracedTetherMargin(const maps::DistanceField& field,
+                          const catenary::Catenary& shape,
+                          double spacing,
+                          double required) {
+  double margin = std::numeric_limits<double>::infinity();
+  double s = 0.0;
+  while (true) {
+    const double excess = field.Distance(catenary::PointAtArclength(shape, s)) - required;
+    if (excess < 0.0) return excess;
+    margin = std::min(margin, excess);
+    if (s >= shape.length) return margin;
+    s = std::min(shape.length, s + std::max(spacing, excess));
+  }
+}
+
+// True when every point keeps `required`: the points are evenly spaced `step` apart in arclength,
+// so those within a point's clearance excess of it are skipped.
+bool PointsKeep(const maps::DistanceField& field,
+                const std::vector<Eigen::Vector3d>& points,
+                double step,
+                double required) {
+  std::size_t k = 0;
+  while (k < points.size()) {
+    const double excess = field.Distance(points[k]) - required;
+    if (excess < 0.0) return false;
+    k += std::max<std::size_t>(1, static_cast<std::size_t>(excess / step));
+  }
+  return true;
+}
+
 }  // namespace
 
 const char* ToString(StateStatus status) {
@@ -124,7 +158,13 @@ std::optional<double> FeasibilityChecker::ShortestTether(const Eigen::Vector3d& 
   search.tolerance = options_.length_tolerance;
   const TetherSearchResult result = FindShortestTether(
       [&](double length) {
-        return TetherClearance(TetherPoints(p_WO, p_WA, length, ground_z)) - required;
+        const catenary::Catenary shape =
+            catenary::SolveCatenary({.p_WO = p_WO,
+                                     .p_WA = p_WA,
+                                     .length = std::max(length, 1e-6),
+                                     .weight_per_length = options_.weight_per_length,
+                                     .ground_z = ground_z});
+        return TracedTetherMargin(world_.field, shape, options_.tether_sample_spacing, required);
       },
       options_.min_slack_ratio * distance,
       options_.max_tether_length,
@@ -234,7 +274,7 @@ bool FeasibilityChecker::CheckMotion(const StateCheck& from,
     if (length > options_.max_tether_length + 1e-9) return false;
     if (length < options_.min_slack_ratio * (p_WA - p_WO).norm() - 1e-9) return false;
     std::vector<Eigen::Vector3d> points = TetherPoints(p_WO, p_WA, length, p_WG.z(), count);
-    if (TetherClearance(points) < tether_required) return false;
+    if (!PointsKeep(world_.field, points, length / (count - 1), tether_required)) return false;
     if (!SweptSurfaceClear(previous, points)) return false;
     previous = std::move(points);
   }

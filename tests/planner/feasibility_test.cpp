@@ -1,6 +1,9 @@
 // FeasibilityChecker: the UGV body box against obstacles beside and above it, at its heading.
 #include "marsupial/planner/feasibility.hpp"
 
+#include <cmath>
+#include <optional>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -63,6 +66,44 @@ TEST(FeasibilityChecker, UgvBodyBoxDependsOnTheHeading) {
   EXPECT_LT(across.UgvClearance(p_WG, 0.35), 0.35);
   // Closer, the long side breaks the clearance too and the state is refused.
   EXPECT_EQ(along.CheckState({1.5, 0.4}, {1.5, 0.0, 2.0}).status, StateStatus::kUgvTooClose);
+}
+
+// The length search steps along each catenary by its clearance excess; against points 1 cm apart
+// it must never pass a tether that comes closer than half the sample spacing beyond the
+// requirement, and never lengthen one that keeps the requirement with room to spare.
+TEST(FeasibilityChecker, ShortestTetherAgreesWithADenseCheckOfItsCatenary) {
+  const maps::World world = RoomCorner();
+  const FeasibilityOptions options = Options(0.0);
+  const FeasibilityChecker checker(world, options);
+  const Eigen::Vector3d p_WO(0.0, -1.0, 1.25);
+  const double required = options.tether_clearance;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> x(-2.8, 2.8);
+  std::uniform_real_distribution<double> y(-2.8, 2.8);
+  std::uniform_real_distribution<double> z(0.3, 2.9);
+  int found = 0;
+  int shortest = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Eigen::Vector3d p_WA(x(rng), y(rng), z(rng));
+    const auto dense = [&](double length) {
+      const int count = static_cast<int>(std::ceil(length / 0.01)) + 1;
+      return checker.TetherClearance(checker.TetherPoints(p_WO, p_WA, length, 0.0, count));
+    };
+    const double min_length = options.min_slack_ratio * (p_WA - p_WO).norm();
+    const std::optional<double> length = checker.ShortestTether(p_WO, p_WA, 0.0);
+    if (length) {
+      ++found;
+      EXPECT_GE(dense(*length), required - 0.5 * options.tether_sample_spacing) << p_WA.transpose();
+    }
+    if (dense(min_length) >= required + options.tether_sample_spacing) {
+      ++shortest;
+      ASSERT_TRUE(length.has_value()) << p_WA.transpose();
+      EXPECT_EQ(*length, min_length);
+    }
+  }
+  EXPECT_GT(found, 100);
+  EXPECT_GT(shortest, 50);
+  EXPECT_LT(shortest, found);  // some tethers had to be lengthened to clear the wall
 }
 
 }  // namespace
