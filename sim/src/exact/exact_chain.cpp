@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -25,12 +26,6 @@ constexpr int kMaxProjections = 8;
 // whatever the angle once it is shorter than this fraction of the merge length.
 constexpr double kMergeAlignment = 0.999;
 constexpr double kMergeFraction = 0.2;
-
-Matrix3d Skew(const Vector3d& x) {
-  Matrix3d s;
-  s << 0.0, -x.z(), x.y(), x.z(), 0.0, -x.x(), -x.y(), x.x(), 0.0;
-  return s;
-}
 
 // Transverse and axial inertia of a capsule of the given mass with a cylinder of `length`
 // (ODE's dMassSetCapsule scaled to the mass).
@@ -54,7 +49,7 @@ Vector3d AxisOf(const Quaterniond& q) {
 void Rotate(const Vector3d& dtheta, Quaterniond& q) {
   const Quaterniond dq = Quaterniond(0.0, dtheta.x(), dtheta.y(), dtheta.z()) * q;
   q.coeffs() += 0.5 * dq.coeffs();
-  q.normalize();
+  q.coeffs() *= 1.0 / q.coeffs().norm();
 }
 
 void Require(bool ok, const std::string& field, double value, const std::string& rule) {
@@ -63,24 +58,485 @@ void Require(bool ok, const std::string& field, double value, const std::string&
   }
 }
 
+// atan2(s, c) / s for s > 0: a series where the angle is small (round-off accurate, far
+// cheaper than atan2), else atan2.
+double AngleOverSine(double s, double c) {
+  if (c > 0.0 && s < 0.03 * c) {
+    const double inv_c = 1.0 / c;
+    const double x = s * inv_c;
+    const double x2 = x * x;
+    return inv_c *
+           (1.0 + x2 * (-1.0 / 3.0 + x2 * (1.0 / 5.0 + x2 * (-1.0 / 7.0 + x2 * (1.0 / 9.0)))));
+  }
+  return std::atan2(s, c) / s;
+}
+
+// 3x3 blocks of the banded elimination, for one scalar sweep (T = double) or two sweeps side by
+// side in one SIMD register each (T = Lane2).
+using Lane2 = double __attribute__((vector_size(16)));
+
+double Reciprocal(double x) { return 1.0 / x; }
+Lane2 Reciprocal(const Lane2& x) { return 1.0 / x; }
+
+template <class T>
+struct Vec3T {
+  T x, y, z;
+};
+template <class T>
+struct Sym3T {
+  T xx, xy, xz, yy, yz, zz;
+};
+template <class T>
+struct Mat3T {  // Row-major.
+  T xx, xy, xz, yx, yy, yz, zx, zy, zz;
+};
+
+// [o]x - b f^T.
+template <class T>
+Mat3T<T> SkewMinusScaledTranspose(const Vec3T<T>& o, const T& b, const Mat3T<T>& f) {
+  return {-b * f.xx,
+          -o.z - b * f.yx,
+          o.y - b * f.zx,
+          o.z - b * f.xy,
+          -b * f.yy,
+          -o.x - b * f.zy,
+          -o.y - b * f.xz,
+          o.x - b * f.yz,
+          -b * f.zz};
+}
+
+// a s with s symmetric.
+template <class T>
+Mat3T<T> MulSym(const Mat3T<T>& a, const Sym3T<T>& s) {
+  return {a.xx * s.xx + a.xy * s.xy + a.xz * s.xz,
+          a.xx * s.xy + a.xy * s.yy + a.xz * s.yz,
+          a.xx * s.xz + a.xy * s.yz + a.xz * s.zz,
+          a.yx * s.xx + a.yy * s.xy + a.yz * s.xz,
+          a.yx * s.xy + a.yy * s.yy + a.yz * s.yz,
+          a.yx * s.xz + a.yy * s.yz + a.yz * s.zz,
+          a.zx * s.xx + a.zy * s.xy + a.zz * s.xz,
+          a.zx * s.xy + a.zy * s.yy + a.zz * s.yz,
+          a.zx * s.xz + a.zy * s.yz + a.zz * s.zz};
+}
+
+// d - a g^T - c s, where a g^T is symmetric.
+template <class T>
+Sym3T<T> Pivot(
+    const Sym3T<T>& d, const Mat3T<T>& a, const Mat3T<T>& g, const T& c, const Sym3T<T>& s) {
+  return {d.xx - (a.xx * g.xx + a.xy * g.xy + a.xz * g.xz) - c * s.xx,
+          d.xy - (a.xx * g.yx + a.xy * g.yy + a.xz * g.yz) - c * s.xy,
+          d.xz - (a.xx * g.zx + a.xy * g.zy + a.xz * g.zz) - c * s.xz,
+          d.yy - (a.yx * g.yx + a.yy * g.yy + a.yz * g.yz) - c * s.yy,
+          d.yz - (a.yx * g.zx + a.yy * g.zy + a.yz * g.zz) - c * s.yz,
+          d.zz - (a.zx * g.zx + a.zy * g.zy + a.zz * g.zz) - c * s.zz};
+}
+
+template <class T>
+Sym3T<T> Inverse(const Sym3T<T>& d) {
+  const T c_xx = d.yy * d.zz - d.yz * d.yz;
+  const T c_xy = d.xz * d.yz - d.xy * d.zz;
+  const T c_xz = d.xy * d.yz - d.xz * d.yy;
+  const T inv = Reciprocal(T(d.xx * c_xx + d.xy * c_xy + d.xz * c_xz));
+  return {c_xx * inv,
+          c_xy * inv,
+          c_xz * inv,
+          (d.xx * d.zz - d.xz * d.xz) * inv,
+          (d.xy * d.xz - d.xx * d.yz) * inv,
+          (d.xx * d.yy - d.xy * d.xy) * inv};
+}
+
+template <class T>
+Vec3T<T> Mul(const Mat3T<T>& a, const Vec3T<T>& v) {
+  return {a.xx * v.x + a.xy * v.y + a.xz * v.z,
+          a.yx * v.x + a.yy * v.y + a.yz * v.z,
+          a.zx * v.x + a.zy * v.y + a.zz * v.z};
+}
+template <class T>
+Vec3T<T> MulTransposed(const Mat3T<T>& a, const Vec3T<T>& v) {
+  return {a.xx * v.x + a.yx * v.y + a.zx * v.z,
+          a.xy * v.x + a.yy * v.y + a.zy * v.z,
+          a.xz * v.x + a.yz * v.y + a.zz * v.z};
+}
+template <class T>
+Vec3T<T> Mul(const Sym3T<T>& s, const Vec3T<T>& v) {
+  return {s.xx * v.x + s.xy * v.y + s.xz * v.z,
+          s.xy * v.x + s.yy * v.y + s.yz * v.z,
+          s.xz * v.x + s.yz * v.y + s.zz * v.z};
+}
+
+// The state of a sweep of the block LDL^T elimination after a row: the row's factor towards
+// the previous row, the inverse pivots of the row and of the one before, and their eliminated
+// right-hand sides times the inverse pivots.
+template <class T>
+struct Sweep {
+  Mat3T<T> f;
+  Sym3T<T> dinv, dinv2;
+  Vec3T<T> u, u2;
+};
+
+// Eliminates the row with diagonal d, left block y (less the fill of the row before last), two
+// left b I and right-hand side r.
+template <class T>
+void Eliminate(const Sym3T<T>& d, const Mat3T<T>& y, const T& b, const Vec3T<T>& r, Sweep<T>* s) {
+  const Mat3T<T> f = MulSym(y, s->dinv);
+  const Sym3T<T> dinv = Inverse(Pivot(d, y, f, T(b * b), s->dinv2));
+  const Vec3T<T> yu = Mul(y, s->u);
+  const Vec3T<T> z = {r.x - yu.x - b * s->u2.x, r.y - yu.y - b * s->u2.y, r.z - yu.z - b * s->u2.z};
+  s->f = f;
+  s->dinv2 = s->dinv;
+  s->dinv = dinv;
+  s->u2 = s->u;
+  s->u = Mul(dinv, z);
+}
+
+// The state of a forward substitution with a stored factor: the last row's eliminated right-hand
+// side, and it and the one before times their inverse pivots.
+template <class T>
+struct Forward {
+  Vec3T<T> z, u, u2;
+};
+
+template <class T>
+void Substitute(
+    const Sym3T<T>& dinv, const Mat3T<T>& f, const T& b, const Vec3T<T>& r, Forward<T>* s) {
+  const Vec3T<T> fz = Mul(f, s->z);
+  const Vec3T<T> z = {r.x - fz.x - b * s->u2.x, r.y - fz.y - b * s->u2.y, r.z - fz.z - b * s->u2.z};
+  s->z = z;
+  s->u2 = s->u;
+  s->u = Mul(dinv, z);
+}
+
+// x = u - dinv (b x_far) - f^T x_near.
+template <class T>
+Vec3T<T> BackRow(const Vec3T<T>& u,
+                 const Sym3T<T>& dinv,
+                 const T& b,
+                 const Vec3T<T>& far,
+                 const Mat3T<T>& f,
+                 const Vec3T<T>& near) {
+  const Vec3T<T> bf = {b * far.x, b * far.y, b * far.z};
+  const Vec3T<T> p = Mul(dinv, bf);
+  const Vec3T<T> q = MulTransposed(f, near);
+  return {u.x - p.x - q.x, u.y - p.y - q.y, u.z - p.z - q.z};
+}
+
+// The banded system and its factor, stored by pairs of rows k and 2N - k (k = 0..N, the last
+// pair holding row N alone): each value of a pair as two adjacent doubles, row k first.
+// Blocks left of the diagonal ("outer": towards the end the row's sweep starts from) are those
+// of row k - 1 and k - 2 for the first row of a pair and of rows k + 1 and k + 2 for the second,
+// except row N + 1, which keeps its own (rows N - 1, N and N + 1 are eliminated one at a time).
+constexpr int kD = 0;   // Diagonal block, symmetric (xx, xy, xz, yy, yz, zz).
+constexpr int kO = 12;  // Outer block next to the diagonal, [o]x (its transpose for k > N + 1).
+constexpr int kBOuter = 18;  // Outer block two from the diagonal, b I.
+constexpr int kBInner = 20;  // Inner block two from the diagonal, b I.
+constexpr int kF = 22;       // Factor towards the outer neighbour, row-major.
+constexpr int kDinv = 40;    // Inverse pivot, symmetric.
+constexpr int kU = 52;       // Eliminated right-hand side times the inverse pivot.
+constexpr int kPairStride = 58;
+
+Lane2 Load2(const double* p) {
+  Lane2 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+void Store2(double* p, const Lane2& v) { std::memcpy(p, &v, sizeof v); }
+
+Sym3T<Lane2> LoadSym2(const double* p) {
+  return {Load2(p), Load2(p + 2), Load2(p + 4), Load2(p + 6), Load2(p + 8), Load2(p + 10)};
+}
+Mat3T<Lane2> LoadMat2(const double* p) {
+  return {Load2(p),
+          Load2(p + 2),
+          Load2(p + 4),
+          Load2(p + 6),
+          Load2(p + 8),
+          Load2(p + 10),
+          Load2(p + 12),
+          Load2(p + 14),
+          Load2(p + 16)};
+}
+Vec3T<Lane2> LoadVec2(const double* p) { return {Load2(p), Load2(p + 2), Load2(p + 4)}; }
+void StoreSym2(double* p, const Sym3T<Lane2>& s) {
+  Store2(p, s.xx);
+  Store2(p + 2, s.xy);
+  Store2(p + 4, s.xz);
+  Store2(p + 6, s.yy);
+  Store2(p + 8, s.yz);
+  Store2(p + 10, s.zz);
+}
+void StoreMat2(double* p, const Mat3T<Lane2>& m) {
+  Store2(p, m.xx);
+  Store2(p + 2, m.xy);
+  Store2(p + 4, m.xz);
+  Store2(p + 6, m.yx);
+  Store2(p + 8, m.yy);
+  Store2(p + 10, m.yz);
+  Store2(p + 12, m.zx);
+  Store2(p + 14, m.zy);
+  Store2(p + 16, m.zz);
+}
+void StoreVec2(double* p, const Vec3T<Lane2>& v) {
+  Store2(p, v.x);
+  Store2(p + 2, v.y);
+  Store2(p + 4, v.z);
+}
+
+// One lane of a pair.
+Sym3T<double> LoadSym1(const double* p, int lane) {
+  return {p[lane], p[2 + lane], p[4 + lane], p[6 + lane], p[8 + lane], p[10 + lane]};
+}
+Mat3T<double> LoadMat1(const double* p, int lane) {
+  return {p[lane],
+          p[2 + lane],
+          p[4 + lane],
+          p[6 + lane],
+          p[8 + lane],
+          p[10 + lane],
+          p[12 + lane],
+          p[14 + lane],
+          p[16 + lane]};
+}
+Vec3T<double> LoadVec1(const double* p, int lane) { return {p[lane], p[2 + lane], p[4 + lane]}; }
+void StoreSym1(double* p, int lane, const Sym3T<double>& s) {
+  p[lane] = s.xx;
+  p[2 + lane] = s.xy;
+  p[4 + lane] = s.xz;
+  p[6 + lane] = s.yy;
+  p[8 + lane] = s.yz;
+  p[10 + lane] = s.zz;
+}
+void StoreMat1(double* p, int lane, const Mat3T<double>& m) {
+  p[lane] = m.xx;
+  p[2 + lane] = m.xy;
+  p[4 + lane] = m.xz;
+  p[6 + lane] = m.yx;
+  p[8 + lane] = m.yy;
+  p[10 + lane] = m.yz;
+  p[12 + lane] = m.zx;
+  p[14 + lane] = m.zy;
+  p[16 + lane] = m.zz;
+}
+void StoreVec1(double* p, int lane, const Vec3T<double>& v) {
+  p[lane] = v.x;
+  p[2 + lane] = v.y;
+  p[4 + lane] = v.z;
+}
+
+Vec3T<double> LoadVec(const Vector3d& a) { return {a.x(), a.y(), a.z()}; }
+Vec3T<Lane2> LoadVec(const Vector3d& a, const Vector3d& b) {
+  return {Lane2{a.x(), b.x()}, Lane2{a.y(), b.y()}, Lane2{a.z(), b.z()}};
+}
+Vector3d ToVector(const Vec3T<double>& v) { return {v.x, v.y, v.z}; }
+Vector3d ToVector(const Vec3T<Lane2>& v, int lane) { return {v.x[lane], v.y[lane], v.z[lane]}; }
+
+Forward<double> LaneOf(const Forward<Lane2>& s, int lane) {
+  return {{s.z.x[lane], s.z.y[lane], s.z.z[lane]},
+          {s.u.x[lane], s.u.y[lane], s.u.z[lane]},
+          {s.u2.x[lane], s.u2.y[lane], s.u2.z[lane]}};
+}
+
+// The blocks left of the diagonal of row k of a chain's system ([o]x and b I; zero beyond the
+// last row): elements' half axes s_i = l_i / 2 a_i, inverse masses, damping times step.
+void LeftBlocks(int k,
+                const std::vector<double>& l,
+                const std::vector<Vector3d>& axis,
+                const std::vector<double>& minv,
+                double damping_step,
+                Vector3d* o,
+                double* b) {
+  const int n = static_cast<int>(l.size());
+  *o = Vector3d::Zero();
+  *b = 0.0;
+  if (k > 2 * n) return;
+  if (k % 2 == 0) {
+    const int j = k / 2;
+    if (j == 0) return;
+    *o = -0.5 * l[j - 1] * axis[j - 1];
+    *b = minv[j - 1];
+  } else {
+    const int i = k / 2;
+    *o = 0.5 * l[i] * axis[i];
+    *b = i > 0 ? -damping_step : 0.0;
+  }
+}
+
 }  // namespace
 
-// Solves the factored banded system for `rhs` into `sol`.
-void ExactChain::SolveBanded(int blocks,
-                             const std::vector<Vector3d>& rhs,
-                             std::vector<Vector3d>& sol) const {
-  for (int kk = 0; kk < blocks; ++kk) {
-    Vector3d z = rhs[kk];
-    if (kk >= 1) z -= lower_[kk] * sol[kk - 1];
-    if (kk >= 2) z -= band2_[kk] * (dinv_[kk - 2] * sol[kk - 2]);
-    sol[kk] = z;
+// Block LDL^T of the banded system by two sweeps that meet in the middle, side by side: rows 0
+// to N - 2 from end A and rows 2N down to N + 2 from end B (a chain read backwards is a chain:
+// the same recursion with the blocks right of the diagonal), then rows N - 1, N and N + 1 with
+// the fill of both. The forward substitution of rhs_ rides along.
+void ExactChain::Factor(double h) {
+  const int n = size();
+  const int last = 2 * n;
+  double* const base = band_.data();
+  // The sweeps' state is the factor stored for the pairs before (zero before the first).
+  static constexpr std::array<double, kPairStride> kNone{};
+  auto before = [&](int p) -> const double* {
+    return p >= 0 ? base + static_cast<std::ptrdiff_t>(p) * kPairStride : kNone.data();
+  };
+  for (int p = 0; p + 1 < n; ++p) {
+    double* row = base + static_cast<std::ptrdiff_t>(p) * kPairStride;
+    const double* prev = before(p - 1);
+    const double* prev2 = before(p - 2);
+    const Lane2 b = Load2(row + kBOuter);
+    const Mat3T<Lane2> y = SkewMinusScaledTranspose(LoadVec2(row + kO), b, LoadMat2(prev + kF));
+    const Mat3T<Lane2> f = MulSym(y, LoadSym2(prev + kDinv));
+    StoreMat2(row + kF, f);
+    const Sym3T<Lane2> dinv =
+        Inverse(Pivot(LoadSym2(row + kD), y, f, Lane2(b * b), LoadSym2(prev2 + kDinv)));
+    StoreSym2(row + kDinv, dinv);
+    const Vec3T<Lane2> yu = Mul(y, LoadVec2(prev + kU));
+    const Vec3T<Lane2> u2 = LoadVec2(prev2 + kU);
+    const Vec3T<Lane2> r = LoadVec(rhs_[p], rhs_[last - p]);
+    const Vec3T<Lane2> z = {r.x - yu.x - b * u2.x, r.y - yu.y - b * u2.y, r.z - yu.z - b * u2.z};
+    StoreVec2(row + kU, Mul(dinv, z));
   }
-  for (int kk = blocks - 1; kk >= 0; --kk) {
-    Vector3d z = sol[kk];
-    if (kk + 2 < blocks) z -= band2_[kk + 2] * sol[kk + 2];
-    Vector3d x = dinv_[kk] * z;
-    if (kk + 1 < blocks) x -= lower_[kk + 1].transpose() * sol[kk + 1];
-    sol[kk] = x;
+  auto state = [&](int p, int lane) -> Sweep<double> {
+    const double* prev = before(p);
+    const double* prev2 = before(p - 1);
+    return {LoadMat1(prev + kF, lane),
+            LoadSym1(prev + kDinv, lane),
+            LoadSym1(prev2 + kDinv, lane),
+            LoadVec1(prev + kU, lane),
+            LoadVec1(prev2 + kU, lane)};
+  };
+  Sweep<double> from_a = state(n - 2, 0);
+  const Sweep<double> from_b = state(n - 2, 1);
+  // Rows N - 1 and N + 1 are the lanes of pair N - 1, row N the first lane of pair N.
+  double* const near = base + (n - 1) * kPairStride;
+  double* const mid = base + n * kPairStride;
+  auto eliminate = [&](double* row,
+                       int lane,
+                       const Sym3T<double>& d,
+                       const Mat3T<double>& y,
+                       const Vec3T<double>& r) {
+    Eliminate(d, y, row[kBOuter + lane], r, &from_a);
+    StoreMat1(row + kF, lane, from_a.f);
+    StoreSym1(row + kDinv, lane, from_a.dinv);
+    StoreVec1(row + kU, lane, from_a.u);
+  };
+  auto left = [&](const double* row, int lane) {
+    return SkewMinusScaledTranspose(LoadVec1(row + kO, lane), row[kBOuter + lane], from_a.f);
+  };
+  eliminate(near, 0, LoadSym1(near + kD, 0), left(near, 0), LoadVec(rhs_[n - 1]));
+  // The fill of the sweep from end B into rows N and N + 1.
+  Vector3d o2;
+  double b2 = 0.0;  // Block (N + 2, N).
+  double b3 = 0.0;  // Block (N + 3, N + 1).
+  Vector3d o3;
+  const double damping_step = h * params_.joint_damping;
+  LeftBlocks(n + 2, l_, a_axis_, minv_, damping_step, &o2, &b2);
+  LeftBlocks(n + 3, l_, a_axis_, minv_, damping_step, &o3, &b3);
+  const Mat3T<double> y_b = SkewMinusScaledTranspose({-o2.x(), -o2.y(), -o2.z()}, b3, from_b.f);
+  const Mat3T<double> f_b = MulSym(y_b, from_b.dinv);
+  middle_ = {f_b.xx, f_b.xy, f_b.xz, f_b.yx, f_b.yy, f_b.yz, f_b.zx, f_b.zy, f_b.zz, b2, b3};
+  // Row N.
+  const Mat3T<double> none = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  const Sym3T<double> d0 = Pivot(LoadSym1(mid + kD, 0), none, none, b2 * b2, from_b.dinv);
+  eliminate(mid, 0, d0, left(mid, 0), LoadVec(Vector3d(rhs_[n] - b2 * ToVector(from_b.u))));
+  // Row N + 1, whose left block gains the fill from end B too.
+  const Sym3T<double> d1 = Pivot(LoadSym1(near + kD, 1), y_b, f_b, b3 * b3, from_b.dinv2);
+  const Vector3d r1 = rhs_[n + 1] - ToVector(Mul(y_b, from_b.u)) - b3 * ToVector(from_b.u2);
+  Mat3T<double> y1 = left(near, 1);
+  y1 = {y1.xx - b2 * f_b.xx,
+        y1.xy - b2 * f_b.xy,
+        y1.xz - b2 * f_b.xz,
+        y1.yx - b2 * f_b.yx,
+        y1.yy - b2 * f_b.yy,
+        y1.yz - b2 * f_b.yz,
+        y1.zx - b2 * f_b.zx,
+        y1.zy - b2 * f_b.zy,
+        y1.zz - b2 * f_b.zz};
+  eliminate(near, 1, d1, y1, LoadVec(r1));
+}
+
+// Forward substitution of rhs_ with the factor of Factor, in the same order.
+void ExactChain::Solve() {
+  const int n = size();
+  const int last = 2 * n;
+  double* const base = band_.data();
+  const Lane2 zero = {0.0, 0.0};
+  Forward<Lane2> pair = {{zero, zero, zero}, {zero, zero, zero}, {zero, zero, zero}};
+  for (int p = 0; p + 1 < n; ++p) {
+    double* row = base + p * kPairStride;
+    Substitute(LoadSym2(row + kDinv),
+               LoadMat2(row + kF),
+               Load2(row + kBOuter),
+               LoadVec(rhs_[p], rhs_[last - p]),
+               &pair);
+    StoreVec2(row + kU, pair.u);
+  }
+  Forward<double> from_a = LaneOf(pair, 0);
+  const Forward<double> from_b = LaneOf(pair, 1);
+  double* const near = base + (n - 1) * kPairStride;
+  double* const mid = base + n * kPairStride;
+  auto substitute = [&](double* row, int lane, const Vector3d& r) {
+    Substitute(LoadSym1(row + kDinv, lane),
+               LoadMat1(row + kF, lane),
+               row[kBOuter + lane],
+               LoadVec(r),
+               &from_a);
+    StoreVec1(row + kU, lane, from_a.u);
+  };
+  substitute(near, 0, rhs_[n - 1]);
+  const double b2 = middle_[9];
+  const double b3 = middle_[10];
+  const Mat3T<double> f_b = {middle_[0],
+                             middle_[1],
+                             middle_[2],
+                             middle_[3],
+                             middle_[4],
+                             middle_[5],
+                             middle_[6],
+                             middle_[7],
+                             middle_[8]};
+  substitute(mid, 0, rhs_[n] - b2 * ToVector(from_b.u));
+  substitute(near, 1, rhs_[n + 1] - ToVector(Mul(f_b, from_b.z)) - b3 * ToVector(from_b.u2));
+}
+
+// Back substitution into sol_: rows N + 1, N and N - 1, then outwards to both ends side by side.
+void ExactChain::BackSubstitute() {
+  const int n = size();
+  const int last = 2 * n;
+  const double* const base = band_.data();
+  const double* const near = base + (n - 1) * kPairStride;
+  const double* const mid = base + n * kPairStride;
+  const Vec3T<double> x1 = LoadVec1(near + kU, 1);
+  const Vec3T<double> q = MulTransposed(LoadMat1(near + kF, 1), x1);
+  const Vec3T<double> u0 = LoadVec1(mid + kU, 0);
+  const Vec3T<double> x0 = {u0.x - q.x, u0.y - q.y, u0.z - q.z};
+  const Vec3T<double> xa = BackRow(LoadVec1(near + kU, 0),
+                                   LoadSym1(near + kDinv, 0),
+                                   near[kBInner],
+                                   x1,
+                                   LoadMat1(mid + kF, 0),
+                                   x0);
+  sol_[n + 1] = ToVector(x1);
+  sol_[n] = ToVector(x0);
+  sol_[n - 1] = ToVector(xa);
+  Vec3T<Lane2> x_near = {Lane2{xa.x, x1.x}, Lane2{xa.y, x1.y}, Lane2{xa.z, x1.z}};
+  Vec3T<Lane2> x_far = {Lane2{x0.x, x0.x}, Lane2{x0.y, x0.y}, Lane2{x0.z, x0.z}};
+  for (int p = n - 2; p >= 0; --p) {
+    const double* row = base + p * kPairStride;
+    const double* inner = row + kPairStride;
+    // The second lane's factor towards row N + 1 is the middle's.
+    const Mat3T<Lane2> f = p == n - 2 ? Mat3T<Lane2>{Lane2{inner[kF], middle_[0]},
+                                                     Lane2{inner[kF + 2], middle_[1]},
+                                                     Lane2{inner[kF + 4], middle_[2]},
+                                                     Lane2{inner[kF + 6], middle_[3]},
+                                                     Lane2{inner[kF + 8], middle_[4]},
+                                                     Lane2{inner[kF + 10], middle_[5]},
+                                                     Lane2{inner[kF + 12], middle_[6]},
+                                                     Lane2{inner[kF + 14], middle_[7]},
+                                                     Lane2{inner[kF + 16], middle_[8]}}
+                                      : LoadMat2(inner + kF);
+    const Vec3T<Lane2> x =
+        BackRow(LoadVec2(row + kU), LoadSym2(row + kDinv), Load2(row + kBInner), x_far, f, x_near);
+    x_far = x_near;
+    x_near = x;
+    sol_[p] = ToVector(x, 0);
+    sol_[last - p] = ToVector(x, 1);
   }
 }
 
@@ -89,7 +545,6 @@ void ExactChain::SolveContacts(double h, double friction) {
   // chain with the same factorisation: the joints hold exactly whatever the contacts do.
   active_contacts_ = 0;
   const int n = size();
-  const int blocks = 2 * n + 1;
   contact_impulse_.assign(contacts_.size(), Vector3d::Zero());
   element_impulse_.assign(n, Vector3d::Zero());
   std::vector<int>& per_element = contacts_per_element_;
@@ -108,8 +563,8 @@ void ExactChain::SolveContacts(double h, double friction) {
     return std::clamp(contact.s, -0.5 * l_[i], 0.5 * l_[i]) * a_axis_[i];
   };
   auto point_velocity = [&](const ChainContact& contact, int i) -> Vector3d {
-    const Vector3d v_center = minv_[i] * m_[i] * (v_[i] + h * params_.gravity) +
-                              minv_[i] * (sol_[2 * i] - sol_[2 * i + 2] + element_impulse_[i]);
+    const Vector3d v_center =
+        free_v_[i] + minv_[i] * (sol_[2 * i] - sol_[2 * i + 2] + element_impulse_[i]);
     return v_center + sol_[2 * i + 1].cross(arm_of(contact, i));
   };
   constexpr int kIterations = 30;
@@ -153,7 +608,8 @@ void ExactChain::SolveContacts(double h, double friction) {
       rhs_[2 * i + 2] -= dv;
       rhs_[2 * i + 1] += arm_of(contacts_[c], i).cross(contact_impulse_[c]);
     }
-    SolveBanded(blocks, rhs_, sol_);
+    Solve();
+    BackSubstitute();
   }
   // Gaps left for the next solve of this Step.
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
@@ -300,25 +756,33 @@ double ExactChain::StableStep() const {
   // rotation. Symplectic Euler with implicit damping is stable while h^2 K < 4 I + 2 h C, i.e.
   // h < (C + sqrt(C^2 + 4 K I)) / K; without damping that is 2 sqrt(I / K), the zig-zag limit
   // h < l sqrt(rho / (3 T)) of a rod chain (omega^2 = 12 T / (m l)).
-  double max_force = 0.0;
+  double max_force2 = 0.0;
   double total_mass = 0.0;
   for (const Vector3d& f : force_) {
-    max_force = std::max(max_force, f.norm());
+    max_force2 = std::max(max_force2, f.squaredNorm());
   }
   for (double m : m_) {
     total_mass += m;
   }
   const double fallback = std::max(total_mass * params_.gravity.norm(), 1e-6);
   const double c = size() > 1 ? params_.joint_damping : 0.0;
+  // An element's limit is not below L exactly when L K <= C or C^2 + 4 K I >= (L K - C)^2: only
+  // the elements that lower the running minimum take the square root (the highest tension is
+  // usually at end B, so from there).
+  const double bound = params_.max_step_s / params_.step_safety;
   double limit = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < size(); ++i) {
-    double t = std::max(force_[i].norm(), force_[i + 1].norm());
-    if (max_force <= 0.0) {
-      t = fallback;
-    }
+  double t2_after = force_[size()].squaredNorm();
+  for (int i = size() - 1; i >= 0; --i) {
+    const double t2_before = force_[i].squaredNorm();
+    const double t = max_force2 > 0.0 ? std::sqrt(std::max(t2_before, t2_after)) : fallback;
+    t2_after = t2_before;
     const double k = std::max(t, 1e-9) * l_[i];
-    limit = std::min(limit, (c + std::sqrt(c * c + 4.0 * k * inertia_t_[i])) / k);
+    const double excess = std::min(limit, bound) * k - c;
+    const double disc = c * c + 4.0 * k * inertia_t_[i];
+    if (excess <= 0.0 || disc >= excess * excess) continue;
+    limit = std::min(limit, (c + std::sqrt(disc)) / k);
   }
+  if (!(limit < bound)) return params_.max_step_s;
   return std::min(params_.step_safety * limit, params_.max_step_s);
 }
 
@@ -331,6 +795,14 @@ ChainStepResult ExactChain::Step(double dt,
   assert(dt > 0.0 && std::isfinite(dt));
   end_a_ = {a.p_W, a.v_W, a.a_W, a.mobility};
   end_b_ = {b.p_W, b.v_W, b.a_W, b.mobility};
+  if (gaps_current_) {
+    // Only the anchors moved since the last step.
+    const int n = size();
+    gap_[0] = c_[0] - 0.5 * l_[0] * a_axis_[0] - end_a_.p;
+    gap_[n] = end_b_.p - (c_[n - 1] + 0.5 * l_[n - 1] * a_axis_[n - 1]);
+    gap_max_ =
+        std::max({gap_max_, gap_[0].lpNorm<Eigen::Infinity>(), gap_[n].lpNorm<Eigen::Infinity>()});
+  }
   ChainStepResult result;
   const double limit = StableStep();
   result.substeps = std::max(1, static_cast<int>(std::ceil(dt / limit - 1e-9)));
@@ -350,133 +822,186 @@ ChainStepResult ExactChain::Step(double dt,
   result.contacts = active_contacts_;
   result.f_W_a = impulse_a / dt;
   result.f_W_b = impulse_b / dt;
-  ComputeGaps();
-  bool finite = impulse_a.allFinite() && impulse_b.allFinite();
+  if (!gaps_current_) ComputeGaps();
+  double max_gap2 = 0.0;
+  double sum_gap2 = 0.0;  // Not finite when a gap is not.
   for (int j = 0; j <= size(); ++j) {
-    result.max_gap = std::max(result.max_gap, gap_[j].norm());
-    finite = finite && gap_[j].allFinite();
+    const double gap2 = gap_[j].squaredNorm();
+    max_gap2 = std::max(max_gap2, gap2);
+    sum_gap2 += gap2;
   }
+  result.max_gap = std::sqrt(max_gap2);
+  const bool finite = impulse_a.allFinite() && impulse_b.allFinite() && std::isfinite(sum_gap2);
   if (!finite || result.max_gap > 0.05 * params_.element_length) {
     result.status = ChainStepStatus::kDiverged;
   }
   return result;
 }
 
-void ExactChain::ComputeGaps() {
+double ExactChain::ComputeGaps() {
   const int n = size();
   gap_.resize(n + 1);
   a_axis_.resize(n);
   for (int i = 0; i < n; ++i) {
     a_axis_[i] = AxisOf(q_[i]);
   }
+  gap_max_ = 0.0;
   for (int j = 0; j <= n; ++j) {
     const Vector3d p_after = j < n ? Vector3d(c_[j] - 0.5 * l_[j] * a_axis_[j]) : end_b_.p;
     const Vector3d p_before =
         j > 0 ? Vector3d(c_[j - 1] + 0.5 * l_[j - 1] * a_axis_[j - 1]) : end_a_.p;
     gap_[j] = p_after - p_before;
+    gap_max_ = std::max(gap_max_, gap_[j].lpNorm<Eigen::Infinity>());
+  }
+  gaps_current_ = true;
+  return gap_max_;
+}
+
+void ExactChain::BuildSystem(double h, double payout_rate) {
+  // Unknowns in order P_0, w_0, P_1, w_1, ..., w_{n-1}, P_n: joint impulses P_j (on the element
+  // after the joint) and new angular velocities w_i; joint rows are the negated velocity
+  // constraints, so the matrix is symmetric and block-pentadiagonal. Row P_j, column w_{j-1}:
+  // -[r+]x with r+ = l/2 a; row w_i, column P_i: -[r-]x with r- = -l/2 a; rows P_j and P_{j-1}:
+  // the inverse mass of the element between them; rows w_i and w_{i-1}: the joint damping.
+  const int n = size();
+  const int last = 2 * n;
+  const double c = params_.joint_damping;
+  const double k = params_.joint_stiffness;
+  const double damping_step = h * c;
+  band_.resize(static_cast<std::size_t>(n + 1) * kPairStride);
+  rhs_.resize(last + 1);
+  sol_.resize(last + 1);
+  minv_.resize(n);
+  free_v_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    minv_[i] = 1.0 / (m_[i] + h * params_.drag * l_[i]);
+    free_v_[i] = minv_[i] * m_[i] * (v_[i] + h * params_.gravity);
+  }
+  double* const base = band_.data();
+  // Row r's place in its pair, and whether it keeps its left blocks as the outer ones (the first
+  // lane and row N + 1) or its right blocks (the second lane from row N + 2 on).
+  auto place = [&](int r, int* lane, bool* left) {
+    *lane = r > n ? 1 : 0;
+    *left = r <= n + 1;
+    return base + static_cast<std::ptrdiff_t>(std::min(r, last - r)) * kPairStride;
+  };
+  const bool projected = params_.stabilisation == JointStabilisation::kProjection;
+  // Projection closes inner gaps; the end gaps (anchors moved by their bodies) and, under
+  // kBaumgarte, all gaps are removed through the velocity.
+  const double erp_per_step = (projected ? 1.0 : params_.erp) / h;
+  const Vector3d rheonomic = 0.5 * payout_rate * a_axis_[0];
+  Vector3d s_before = Vector3d::Zero();  // Half axis of the element before the joint [m].
+  Vector3d tau_before = Vector3d::Zero();
+  for (int j = 0; j <= n; ++j) {
+    // Row P_j.
+    {
+      const double minv_before = j > 0 ? minv_[j - 1] : 0.0;
+      const double minv_after = j < n ? minv_[j] : 0.0;
+      const double diag = -(minv_before + minv_after);
+      const Vector3d s_after = j < n ? Vector3d(0.5 * l_[j] * a_axis_[j]) : Vector3d::Zero();
+      int lane = 0;
+      bool left = true;
+      double* row = place(2 * j, &lane, &left);
+      row[kD + lane] = diag;
+      row[kD + 2 + lane] = 0.0;
+      row[kD + 4 + lane] = 0.0;
+      row[kD + 6 + lane] = diag;
+      row[kD + 8 + lane] = 0.0;
+      row[kD + 10 + lane] = diag;
+      const Vector3d& o = left ? s_before : s_after;
+      row[kO + lane] = -o.x();
+      row[kO + 2 + lane] = -o.y();
+      row[kO + 4 + lane] = -o.z();
+      row[kBOuter + lane] = left ? minv_before : minv_after;
+      row[kBInner + lane] = left ? minv_after : minv_before;
+      for (const Matrix3d* mobility :
+           {j == 0 ? &end_a_.mobility : nullptr, j == n ? &end_b_.mobility : nullptr}) {
+        if (mobility == nullptr) continue;
+        const Matrix3d& e = *mobility;
+        row[kD + lane] -= e(0, 0);
+        row[kD + 2 + lane] -= 0.5 * (e(0, 1) + e(1, 0));
+        row[kD + 4 + lane] -= 0.5 * (e(0, 2) + e(2, 0));
+        row[kD + 6 + lane] -= e(1, 1);
+        row[kD + 8 + lane] -= 0.5 * (e(1, 2) + e(2, 1));
+        row[kD + 10 + lane] -= e(2, 2);
+      }
+      const Vector3d v_after = j < n ? free_v_[j] : Vector3d(end_b_.v + h * end_b_.a);
+      const Vector3d v_before = j > 0 ? free_v_[j - 1] : Vector3d(end_a_.v + h * end_a_.a);
+      rhs_[2 * j] = v_after - v_before + erp_per_step * gap_[j];
+      if (j <= 1) rhs_[2 * j] -= rheonomic;  // Element 0 grows about its centre.
+      s_before = s_after;
+    }
+    if (j == n) break;
+    // Row w_j, with the joint springs about straight (explicit): tau at joint j + 1 turns
+    // element j towards element j + 1 and element j + 1 back.
+    const int i = j;
+    const Vector3d& a = a_axis_[i];
+    Vector3d tau_after = Vector3d::Zero();
+    if (k > 0.0 && i + 1 < n) {
+      const Vector3d normal = a.cross(a_axis_[i + 1]);
+      const double s = normal.norm();
+      if (s > 1e-300) tau_after = (k * AngleOverSine(s, a.dot(a_axis_[i + 1]))) * normal;
+    }
+    const double axial = inertia_a_[i] - inertia_t_[i];
+    const double alpha = inertia_t_[i] + h * ((i > 0 ? c : 0.0) + (i < n - 1 ? c : 0.0));
+    const double beta = axial + (i == 0 ? h * params_.end_a_twist_damping : 0.0);
+    int lane = 0;
+    bool left = true;
+    double* row = place(2 * i + 1, &lane, &left);
+    const Vector3d ba = beta * a;
+    row[kD + lane] = alpha + ba.x() * a.x();
+    row[kD + 2 + lane] = ba.x() * a.y();
+    row[kD + 4 + lane] = ba.x() * a.z();
+    row[kD + 6 + lane] = alpha + ba.y() * a.y();
+    row[kD + 8 + lane] = ba.y() * a.z();
+    row[kD + 10 + lane] = alpha + ba.z() * a.z();
+    // s_before now holds this element's half axis.
+    row[kO + lane] = s_before.x();
+    row[kO + 2 + lane] = s_before.y();
+    row[kO + 4 + lane] = s_before.z();
+    const double b_left = i > 0 ? -damping_step : 0.0;
+    const double b_right = i + 1 < n ? -damping_step : 0.0;
+    row[kBOuter + lane] = left ? b_left : b_right;
+    row[kBInner + lane] = left ? b_right : b_left;
+    rhs_[2 * i + 1] =
+        inertia_t_[i] * w_[i] + (axial * a.dot(w_[i])) * a + h * (tau_after - tau_before);
+    tau_before = tau_after;
   }
 }
 
 void ExactChain::SubStep(double h, double payout_rate, double friction) {
   const int n = size();
-  const int blocks = 2 * n + 1;
-  const double c = params_.joint_damping;
-  const double k = params_.joint_stiffness;
-  diag_.resize(blocks);
-  dinv_.resize(blocks);
-  lower_.resize(blocks);
-  rhs_.resize(blocks);
-  sol_.resize(blocks);
-  band2_.resize(blocks);
-  minv_.resize(n);
-  torque_.assign(n, Vector3d::Zero());
-  ComputeGaps();
-
-  // Joint springs about straight, explicit.
-  for (int j = 1; j < n; ++j) {
-    const Vector3d normal = a_axis_[j - 1].cross(a_axis_[j]);
-    const double s = normal.norm();
-    if (s > 1e-300 && k > 0.0) {
-      const Vector3d tau = (k * std::atan2(s, a_axis_[j - 1].dot(a_axis_[j])) / s) * normal;
-      torque_[j - 1] += tau;
-      torque_[j] -= tau;
-    }
-  }
-
-  // Unknowns in order P_0, w_0, P_1, w_1, ..., w_{n-1}, P_n: joint impulses P_j (on the element
-  // after the joint) and new angular velocities w_i; joint rows are the negated velocity
-  // constraints, so the matrix is symmetric and block-pentadiagonal.
-  for (int i = 0; i < n; ++i) {
-    minv_[i] = 1.0 / (m_[i] + h * params_.drag * l_[i]);
-  }
-  auto free_velocity = [&](int i) -> Vector3d {
-    return minv_[i] * m_[i] * (v_[i] + h * params_.gravity);
-  };
-  const Vector3d rheonomic = 0.5 * payout_rate * a_axis_[0];
-  for (int j = 0; j <= n; ++j) {
-    const int kk = 2 * j;
-    double sum_minv = 0.0;
-    if (j > 0) sum_minv += minv_[j - 1];
-    if (j < n) sum_minv += minv_[j];
-    diag_[kk] = -sum_minv * Matrix3d::Identity();
-    if (j == 0) diag_[kk] -= end_a_.mobility;
-    if (j == n) diag_[kk] -= end_b_.mobility;
-    band2_[kk] = j > 0 ? minv_[j - 1] : 0.0;
-    const Vector3d v_after = j < n ? free_velocity(j) : Vector3d(end_b_.v + h * end_b_.a);
-    const Vector3d v_before = j > 0 ? free_velocity(j - 1) : Vector3d(end_a_.v + h * end_a_.a);
-    const bool projected = params_.stabilisation == JointStabilisation::kProjection;
-    // Projection closes inner gaps; the end gaps (anchors moved by their bodies) and, under
-    // kBaumgarte, all gaps are removed through the velocity.
-    const double erp = projected ? 1.0 : params_.erp;
-    Vector3d target = -erp * gap_[j] / h;
-    if (j <= 1) target += rheonomic;  // Element 0 grows about its centre.
-    rhs_[kk] = v_after - v_before - target;
-  }
-  for (int i = 0; i < n; ++i) {
-    const int kk = 2 * i + 1;
-    const Vector3d& a = a_axis_[i];
-    const double damping = (i > 0 ? c : 0.0) + (i < n - 1 ? c : 0.0);
-    const Matrix3d inertia = inertia_t_[i] * Matrix3d::Identity() +
-                             (inertia_a_[i] - inertia_t_[i]) * (a * a.transpose());
-    diag_[kk] = inertia + h * damping * Matrix3d::Identity();
-    if (i == 0) diag_[kk] += (h * params_.end_a_twist_damping) * (a * a.transpose());
-    band2_[kk] = i > 0 ? -h * c : 0.0;
-    const Matrix3d arm = (0.5 * l_[i]) * Skew(a);
-    lower_[kk] = arm;       // Row w_i, column P_i: -[r-]x with r- = -l/2 a.
-    lower_[kk + 1] = -arm;  // Row P_{i+1}, column w_i: -[r+]x with r+ = l/2 a.
-    rhs_[kk] = inertia * w_[i] + h * torque_[i];
-  }
-
-  // Block LDL^T of the banded system, then the two substitutions.
-  for (int kk = 0; kk < blocks; ++kk) {
-    Matrix3d d = diag_[kk];
-    if (kk >= 1) {
-      Matrix3d y = lower_[kk];
-      if (kk >= 2) y -= band2_[kk] * lower_[kk - 1].transpose();
-      const Matrix3d l1 = y * dinv_[kk - 1];
-      d -= y * l1.transpose();
-      lower_[kk] = l1;
-    }
-    if (kk >= 2) d -= (band2_[kk] * band2_[kk]) * dinv_[kk - 2];
-    dinv_[kk] = d.inverse();
-  }
-  SolveBanded(blocks, rhs_, sol_);
+  if (!gaps_current_) ComputeGaps();
+  BuildSystem(h, payout_rate);
+  Factor(h);
+  BackSubstitute();
   element_impulse_.assign(n, Vector3d::Zero());
   SolveContacts(h, friction);
 
-  // New velocities, then positions.
-  for (int i = 0; i < n; ++i) {
-    v_[i] = free_velocity(i) + minv_[i] * (sol_[2 * i] - sol_[2 * i + 2] + element_impulse_[i]);
-    w_[i] = sol_[2 * i + 1];
-    c_[i] += h * v_[i];
-    Rotate(h * w_[i], q_[i]);
-  }
+  // New velocities, then positions, axes and joint gaps.
   end_a_.v += h * end_a_.a - end_a_.mobility * sol_[0];
   end_b_.v += h * end_b_.a + end_b_.mobility * sol_[2 * n];
   end_a_.p += h * end_a_.v;
   end_b_.p += h * end_b_.v;
+  double gap_max = 0.0;
+  Vector3d p_before = end_a_.p;
+  for (int i = 0; i < n; ++i) {
+    v_[i] = free_v_[i] + minv_[i] * (sol_[2 * i] - sol_[2 * i + 2] + element_impulse_[i]);
+    w_[i] = sol_[2 * i + 1];
+    c_[i] += h * v_[i];
+    Rotate(h * w_[i], q_[i]);
+    a_axis_[i] = AxisOf(q_[i]);
+    const Vector3d half = 0.5 * l_[i] * a_axis_[i];
+    gap_[i] = Vector3d(c_[i] - half) - p_before;
+    gap_max = std::max(gap_max, gap_[i].lpNorm<Eigen::Infinity>());
+    p_before = c_[i] + half;
+  }
+  gap_[n] = end_b_.p - p_before;
+  gap_max_ = std::max(gap_max, gap_[n].lpNorm<Eigen::Infinity>());
+  gaps_current_ = true;
+  const double inv_h = 1.0 / h;
   for (int j = 0; j <= n; ++j) {
-    force_[j] = sol_[2 * j] / h;
+    force_[j] = inv_h * sol_[2 * j];
   }
 
   // Pay out or reel in at end A.
@@ -487,6 +1012,7 @@ void ExactChain::SubStep(double h, double payout_rate, double friction) {
     l_[0] = new_length;
     UpdateInertia(0);
     SplitOrMerge();
+    gaps_current_ = false;
   }
   if (params_.stabilisation == JointStabilisation::kProjection) Project();
 }
@@ -578,16 +1104,11 @@ void ExactChain::Project() {
   // enough, since gaps after a step are O(h^2)).
   const int n = size();
   const int joints = n + 1;
-  diag_.resize(std::max<int>(diag_.size(), joints));
-  dinv_.resize(std::max<int>(dinv_.size(), joints));
-  lower_.resize(std::max<int>(lower_.size(), joints));
-  sol_.resize(std::max<int>(sol_.size(), joints));
-  ComputeGaps();
-  double max_gap = 0.0;
-  for (int j = 0; j < joints; ++j) {
-    max_gap = std::max(max_gap, gap_[j].lpNorm<Eigen::Infinity>());
-  }
-  if (max_gap < kGapTolerance) return;
+  proj_dinv_.resize(joints);
+  proj_lower_.resize(joints);
+  proj_sol_.resize(joints);
+  if (!gaps_current_) ComputeGaps();
+  if (gap_max_ < kGapTolerance) return;
   auto rotational = [&](int i) -> Matrix3d {
     const double s = l_[i] * l_[i] / (4.0 * inertia_t_[i]);
     return s * (Matrix3d::Identity() - a_axis_[i] * a_axis_[i].transpose());
@@ -599,34 +1120,29 @@ void ExactChain::Project() {
     d.diagonal().array() *= 1.0 + 1e-12;
     if (j > 0) {
       const Matrix3d off = rotational(j - 1) - Matrix3d::Identity() / m_[j - 1];
-      const Matrix3d l1 = off * dinv_[j - 1];
+      const Matrix3d l1 = off * proj_dinv_[j - 1];
       d -= l1 * off.transpose();
-      lower_[j] = l1;
+      proj_lower_[j] = l1;
     }
-    dinv_[j] = d.inverse();
+    proj_dinv_[j] = d.inverse();
   }
   for (int iteration = 0; iteration < kMaxProjections; ++iteration) {
     for (int j = 0; j < joints; ++j) {
       Vector3d z = -gap_[j];
-      if (j > 0) z -= lower_[j] * sol_[j - 1];
-      sol_[j] = z;
+      if (j > 0) z -= proj_lower_[j] * proj_sol_[j - 1];
+      proj_sol_[j] = z;
     }
     for (int j = joints - 1; j >= 0; --j) {
-      Vector3d x = dinv_[j] * sol_[j];
-      if (j + 1 < joints) x -= lower_[j + 1].transpose() * sol_[j + 1];
-      sol_[j] = x;
+      Vector3d x = proj_dinv_[j] * proj_sol_[j];
+      if (j + 1 < joints) x -= proj_lower_[j + 1].transpose() * proj_sol_[j + 1];
+      proj_sol_[j] = x;
     }
     for (int i = 0; i < n; ++i) {
-      const Vector3d sum = sol_[i] + sol_[i + 1];
-      c_[i] += (sol_[i] - sol_[i + 1]) / m_[i];
+      const Vector3d sum = proj_sol_[i] + proj_sol_[i + 1];
+      c_[i] += (proj_sol_[i] - proj_sol_[i + 1]) / m_[i];
       Rotate((-0.5 * l_[i] / inertia_t_[i]) * a_axis_[i].cross(sum), q_[i]);
     }
-    ComputeGaps();
-    max_gap = 0.0;
-    for (int j = 0; j < joints; ++j) {
-      max_gap = std::max(max_gap, gap_[j].lpNorm<Eigen::Infinity>());
-    }
-    if (max_gap < kGapTolerance) break;
+    if (ComputeGaps() < kGapTolerance) break;
   }
 }
 

@@ -1,6 +1,7 @@
 // ExactChain: a tether of rigid rod elements joined by ball joints, stepped by a linear-time solve.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include <Eigen/Core>
@@ -137,14 +138,15 @@ class ExactChain {
 
  private:
   void SubStep(double h, double payout_rate, double friction);
+  void BuildSystem(double h, double payout_rate);
+  void Factor(double h);
+  void Solve();
+  void BackSubstitute();
   void SolveContacts(double h, double friction);
-  void SolveBanded(int blocks,
-                   const std::vector<Eigen::Vector3d>& rhs,
-                   std::vector<Eigen::Vector3d>& sol) const;
   void UpdateInertia(int i);
   void Project();
   bool SplitOrMerge();
-  void ComputeGaps();
+  double ComputeGaps();
 
   ExactChainParams params_;
   // Elements, end A first.
@@ -159,10 +161,20 @@ class ExactChain {
     Eigen::Matrix3d mobility;
   };
   EndState end_a_{}, end_b_{};
-  // Workspace of the banded solve (2N + 1 blocks) and the projection (N + 1 blocks).
-  std::vector<Eigen::Matrix3d> diag_, dinv_, lower_, axis_outer_;
-  std::vector<Eigen::Vector3d> rhs_, sol_, gap_, a_axis_, torque_;
-  std::vector<double> band2_, minv_;
+  // The banded system of 2N + 1 block rows and its factor, rows k and 2N - k side by side
+  // (layout in exact_chain.cpp), its right-hand side and solution.
+  std::vector<double> band_;
+  // Factor from row N + 1 to row N + 2 (row-major), then the blocks (N + 2, N) and (N + 3, N + 1).
+  std::array<double, 11> middle_{};
+  std::vector<Eigen::Vector3d> rhs_, sol_, free_v_;
+  std::vector<double> minv_;
+  // Joint gaps and element axes of the current positions (valid while gaps_current_).
+  std::vector<Eigen::Vector3d> gap_, a_axis_;
+  double gap_max_ = 0.0;  // Largest gap component [m].
+  bool gaps_current_ = false;
+  // Workspace of the projection (N + 1 blocks).
+  std::vector<Eigen::Matrix3d> proj_dinv_, proj_lower_;
+  std::vector<Eigen::Vector3d> proj_sol_;
   // Contacts of the current Step, their gaps left and their impulses.
   std::vector<ChainContact> contacts_;
   std::vector<double> contact_gap_;
