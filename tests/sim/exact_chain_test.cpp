@@ -648,5 +648,67 @@ TEST(ExactChain, LiesOnTheGroundWithoutSinking) {
   EXPECT_LT(chain.KineticEnergy(), 1e-4);
 }
 
+TEST(ExactChain, LongTetherFallingOntoTheGroundKeepsItsJointsClosed) {
+  // 45 m of tether from an outlet 1.25 m up: down to the ground, 24 m straight along it, then
+  // a straight rise of 20 m back to a UAV held 5 m up and 5 m away. The rise falls and whips
+  // onto the ground; the projection must keep the joints closed through it.
+  const int n = 300;
+  const double element = 0.15;
+  const ExactChainParams params;
+  const Vector3d p_a(0.0, 0.0, 1.25);
+  const Vector3d p_b(5.0, 0.0, 5.0);
+  const double rest = params.radius;
+  auto polyline = [&](double touch_x) {
+    return std::vector<Vector3d>{p_a, Vector3d(0.0, 0.0, rest), Vector3d(touch_x, 0.0, rest), p_b};
+  };
+  auto polyline_length = [](const std::vector<Vector3d>& p) {
+    double sum = 0.0;
+    for (std::size_t k = 1; k < p.size(); ++k) sum += (p[k] - p[k - 1]).norm();
+    return sum;
+  };
+  double lo = 0.0;
+  double hi = n * element;
+  for (int it = 0; it < 100; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (polyline_length(polyline(mid)) < n * element ? lo : hi) = mid;
+  }
+  const std::vector<Vector3d> path = polyline(0.5 * (lo + hi));
+  std::vector<Vector3d> joints;
+  std::size_t segment = 0;
+  double start = 0.0;
+  for (int j = 0; j <= n; ++j) {
+    const double s = j * element;
+    while (segment + 2 < path.size() && start + (path[segment + 1] - path[segment]).norm() < s) {
+      start += (path[segment + 1] - path[segment]).norm();
+      ++segment;
+    }
+    const Vector3d d = path[segment + 1] - path[segment];
+    joints.push_back(path[segment] + std::min(1.0, (s - start) / d.norm()) * d);
+  }
+  ExactChain chain(params, joints);
+  double worst_gap = 0.0;
+  double deepest = 0.0;
+  for (int step = 0; step < 150; ++step) {
+    // Contacts wherever an element can reach the ground within the step.
+    const double dt = chain.StableStep();
+    double fastest = 0.0;
+    for (int i = 0; i < n; ++i) {
+      fastest = std::max(fastest,
+                         chain.velocity(i).norm() +
+                             0.5 * chain.element_length(i) * chain.angular_velocity(i).norm());
+    }
+    const ChainStepResult r = chain.Step(
+        dt, Held(p_a), Held(p_b), 0.0, GroundContacts(chain, 0.02 + 2.0 * fastest * dt), 0.3);
+    ASSERT_EQ(r.status, ChainStepStatus::kOk) << "step " << step;
+    worst_gap = std::max(worst_gap, r.max_gap);
+    for (int j = 0; j <= n; ++j) {
+      deepest = std::min(deepest, chain.JointPosition(j).z() - params.radius);
+    }
+  }
+  std::printf("falling onto the ground: largest gap %.2e m, deepest %.2e m\n", worst_gap, -deepest);
+  EXPECT_LT(worst_gap, 1e-12);
+  EXPECT_GT(deepest, -0.002);
+}
+
 }  // namespace
 }  // namespace marsupial::sim

@@ -1100,8 +1100,9 @@ bool ExactChain::SplitOrMerge() {
 
 void ExactChain::Project() {
   // Mass-weighted projection onto the joint constraints: (J M^-1 J^T) mu = -gap, a block-
-  // tridiagonal system factored once and reused (chord iterations converge quadratically fast
-  // enough, since gaps after a step are O(h^2)).
+  // tridiagonal system. Chord iterations reuse its factor while they converge fast (gaps after
+  // a step are O(h^2)); once one gains less than a factor of ten (a chain whipping onto the
+  // ground), the system is factored anew at the current axes each iteration: Newton's method.
   const int n = size();
   const int joints = n + 1;
   proj_dinv_.resize(joints);
@@ -1113,19 +1114,23 @@ void ExactChain::Project() {
     const double s = l_[i] * l_[i] / (4.0 * inertia_t_[i]);
     return s * (Matrix3d::Identity() - a_axis_[i] * a_axis_[i].transpose());
   };
-  for (int j = 0; j < joints; ++j) {
-    Matrix3d d = Matrix3d::Zero();
-    if (j > 0) d += rotational(j - 1) + Matrix3d::Identity() / m_[j - 1];
-    if (j < n) d += rotational(j) + Matrix3d::Identity() / m_[j];
-    d.diagonal().array() *= 1.0 + 1e-12;
-    if (j > 0) {
-      const Matrix3d off = rotational(j - 1) - Matrix3d::Identity() / m_[j - 1];
-      const Matrix3d l1 = off * proj_dinv_[j - 1];
-      d -= l1 * off.transpose();
-      proj_lower_[j] = l1;
+  auto factor = [&]() {
+    for (int j = 0; j < joints; ++j) {
+      Matrix3d d = Matrix3d::Zero();
+      if (j > 0) d += rotational(j - 1) + Matrix3d::Identity() / m_[j - 1];
+      if (j < n) d += rotational(j) + Matrix3d::Identity() / m_[j];
+      d.diagonal().array() *= 1.0 + 1e-12;
+      if (j > 0) {
+        const Matrix3d off = rotational(j - 1) - Matrix3d::Identity() / m_[j - 1];
+        const Matrix3d l1 = off * proj_dinv_[j - 1];
+        d -= l1 * off.transpose();
+        proj_lower_[j] = l1;
+      }
+      proj_dinv_[j] = d.inverse();
     }
-    proj_dinv_[j] = d.inverse();
-  }
+  };
+  factor();
+  bool newton = false;
   for (int iteration = 0; iteration < kMaxProjections; ++iteration) {
     for (int j = 0; j < joints; ++j) {
       Vector3d z = -gap_[j];
@@ -1142,7 +1147,10 @@ void ExactChain::Project() {
       c_[i] += (proj_sol_[i] - proj_sol_[i + 1]) / m_[i];
       Rotate((-0.5 * l_[i] / inertia_t_[i]) * a_axis_[i].cross(sum), q_[i]);
     }
+    const double before = gap_max_;
     if (ComputeGaps() < kGapTolerance) break;
+    newton = newton || gap_max_ > 0.1 * before;
+    if (newton) factor();
   }
 }
 
