@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -161,21 +162,27 @@ inline std::vector<BodyPoint> BodySurfacePoints(
   return points;
 }
 
-/// The UGV body box at fixed ground height `z_ground`, its face patches kept `threshold` + their
-/// radius from the obstacles: one hinge per patch. The body moves with (x, y) at a fixed
-/// heading (the offsets are in the world frame).
+/// The UGV body box at fixed ground height `z_ground`, each face patch kept its target distance
+/// from the obstacles (radius + clearance guarantees the clearance): one hinge per patch. The
+/// body moves with (x, y) at a fixed heading (the offsets are in the world frame).
 struct UgvClearanceResidual {
   UgvClearanceResidual(const maps::DistanceField& field,
                        std::vector<BodyPoint> points,
                        double z_ground,
-                       double threshold,
+                       std::vector<double> targets,
                        double weight)
       : distance(new FieldDistanceCost(field)),
         points(std::move(points)),
         z_ground(z_ground),
-        threshold(threshold),
+        targets(std::move(targets)),
         weight(weight) {}
   int residuals() const { return static_cast<int>(points.size()); }
+  /// Where patch k is for the UGV at (x, y) [m].
+  Eigen::Vector3d PatchAt(const Eigen::Vector2d& xy, std::size_t k) const {
+    return {xy.x() + points[k].offset.x(),
+            xy.y() + points[k].offset.y(),
+            z_ground + points[k].offset.z()};
+  }
   template <typename T>
   bool operator()(T const* const* parameters, T* r) const {
     const T* ugv = parameters[0];
@@ -184,14 +191,14 @@ struct UgvClearanceResidual {
       const T p[3] = {ugv[0] + T(o.x()), ugv[1] + T(o.y()), T(z_ground + o.z())};
       T d;
       distance(p, &d);
-      r[k] = Hinge(T(threshold + points[k].radius) - d, weight);
+      r[k] = Hinge(T(targets[k]) - d, weight);
     }
     return true;
   }
   ceres::CostFunctionToFunctor<1, 3> distance;
   std::vector<BodyPoint> points;
   double z_ground;
-  double threshold;
+  std::vector<double> targets;  ///< Per patch [m].
   double weight;
 };
 
@@ -272,24 +279,36 @@ struct TetherClearanceResidual {
   TetherClearanceResidual(const maps::DistanceField& field,
                           double z_ground,
                           const Eigen::Vector3d& p_GO,
-                          double threshold,
+                          const std::array<double, kPoints>& targets,
                           double weight)
       : distance(new FieldDistanceCost(field)),
         z_ground(z_ground),
         p_GO(p_GO),
-        threshold(threshold),
+        targets(targets),
         weight(weight) {}
+  /// Every point kept `threshold` from the obstacles.
+  TetherClearanceResidual(const maps::DistanceField& field,
+                          double z_ground,
+                          const Eigen::Vector3d& p_GO,
+                          double threshold,
+                          double weight)
+      : TetherClearanceResidual(field, z_ground, p_GO, Filled(threshold), weight) {}
+  static double Fraction(int k) { return (k + 1.0) / (kPoints + 1.0); }
+  static std::array<double, kPoints> Filled(double value) {
+    std::array<double, kPoints> a{};
+    a.fill(value);
+    return a;
+  }
   template <typename T>
   bool operator()(const T* ugv, const T* uav, const T* length, T* r) const {
     const Eigen::Matrix<T, 3, 1> p_WO = OutletOf(ugv, z_ground, p_GO);
     const Eigen::Matrix<T, 3, 1> p_WA(uav[0], uav[1], uav[2]);
     for (int k = 0; k < kPoints; ++k) {
-      const double fraction = (k + 1.0) / (kPoints + 1.0);
       const Eigen::Matrix<T, 3, 1> p =
-          catenary::CatenaryPointAtFraction<T>(p_WO, p_WA, length[0], fraction);
+          catenary::CatenaryPointAtFraction<T>(p_WO, p_WA, length[0], Fraction(k));
       T d;
       distance(p.data(), &d);
-      r[k] = Hinge(T(threshold) - d, weight);
+      r[k] = Hinge(T(targets[k]) - d, weight);
     }
     return true;
   }
@@ -312,7 +331,7 @@ struct TetherClearanceResidual {
   ceres::CostFunctionToFunctor<1, 3> distance;
   double z_ground;
   Eigen::Vector3d p_GO;
-  double threshold;
+  std::array<double, kPoints> targets;  ///< Per point [m].
   double weight;
 };
 

@@ -549,7 +549,8 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
         Eigen::AngleAxisd(options.ugv_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
         options.p_GO;
     // Straighten (partial shortcuts with the planner's checks), then solve.
-    const Trajectory shortcut = ShortcutTrajectory(input, checker, limits);
+    const Trajectory shortcut =
+        scenario.optimizer.shortcut ? ShortcutTrajectory(input, checker, limits) : input;
     const auto find_violations = [&](const Trajectory& t) {
       std::vector<WaypointSpan> spans;
       for (const Violation& v :
@@ -586,8 +587,8 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
           VerifyPath(ToVerify(candidate), world.obstacles, verify_options, &world.field);
       const PathFigures figures = Figures(*blended, report);
       // Better: at least 1 % shorter in time or 0.05 less turning cost; never 1 % longer.
-      const bool better = figures.duration_s < 0.99 * result.before.duration_s ||
-                          figures.smoothness < result.before.smoothness - 0.05;
+      const bool faster = figures.duration_s < 0.99 * result.before.duration_s;
+      const bool better = faster || figures.smoothness < result.before.smoothness - 0.05;
       const double margin_out = WorstMargin(report.minimum, verify_options);
       if (!report.ok()) {
         why = "the optimised one has " + std::to_string(report.violations.size()) +
@@ -595,6 +596,9 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
       } else if (figures.duration_s > 1.01 * result.before.duration_s) {
         why = "the optimised one takes longer (" + Format(figures.duration_s) + " s > " +
               Format(result.before.duration_s) + " s)";
+      } else if (!faster && figures.smoothness > result.before.smoothness + 0.05) {
+        why = "the optimised one is no faster and turns more (turning cost " +
+              Format(figures.smoothness) + " > " + Format(result.before.smoothness) + ")";
       } else if (!better && input_report.ok() && margin_out < margin_in - 0.01) {
         why =
             "the optimised one is no shorter or smoother and has a lower minimum clearance "

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <random>
@@ -16,6 +17,14 @@ namespace {
 // Re-solves after a failed check, each aiming this much farther around the violations [m].
 constexpr int kContinuationRounds = 2;
 constexpr double kContinuationStep = 0.1;
+// Clearance residuals are set up where the input is nearer than their threshold plus this [m].
+constexpr double kActivation = 1.0;
+// The solver stops once an iteration changes the cost by less than this fraction.
+constexpr double kFunctionTolerance = 1e-4;
+// Waypoint spacing the smoothness weights are stated for [m].
+constexpr double kNominalSpacing = 0.5;
+// Equal spacing is kept only for a robot whose waypoints are farther apart on average [m].
+constexpr double kMinSpacing = 0.05;
 // The UGV body's face patches are at most this large [m].
 constexpr double kBodyPatch = 0.2;
 
@@ -196,7 +205,8 @@ OptimizerOutcome Solve(const Trajectory& input,
                        const MotionLimits& limits,
                        const OptimizerConfig& config,
                        double buffer,
-                       const std::vector<double>& extra) {
+                       const std::vector<double>& extra,
+                       const Trajectory* start) {
   OptimizerOutcome outcome;
   outcome.trajectory = input;
   const std::size_t n = input.points.size();
@@ -212,21 +222,29 @@ OptimizerOutcome Solve(const Trajectory& input,
   std::vector<Eigen::Vector3d> uav_path;
   for (std::size_t i = 0; i < n; ++i) {
     const TrajectoryPoint& p = input.points[i];
-    blocks[i].ugv = {p.p_WG.x(), p.p_WG.y()};
-    blocks[i].uav = {p.p_WA.x(), p.p_WA.y(), p.p_WA.z()};
-    blocks[i].length = {p.tether_length};
+    // The variables start from `start` (a previous solve) when given.
+    const TrajectoryPoint& s = start != nullptr ? start->points[i] : p;
+    blocks[i].ugv = {s.p_WG.x(), s.p_WG.y()};
+    blocks[i].uav = {s.p_WA.x(), s.p_WA.y(), s.p_WA.z()};
+    blocks[i].length = {s.tether_length};
     ugv_path.push_back(p.p_WG);
     uav_path.push_back(p.p_WA);
   }
+  if (start != nullptr) dt = start->dt;
   const double ugv_spacing = PathLength(ugv_path) / static_cast<double>(n - 1);
   const double uav_spacing = PathLength(uav_path) / static_cast<double>(n - 1);
+  // Second differences in units of the nominal spacing: a robot taking short steps bends as
+  // little as one taking nominal ones.
+  const double ugv_stiffness = kNominalSpacing / std::max(ugv_spacing, 0.01);
+  const double uav_stiffness = kNominalSpacing / std::max(uav_spacing, 0.01);
 
   ceres::Problem problem;
   const auto add = [&](ceres::CostFunction* cost, std::vector<double*> blocks_of) {
     problem.AddResidualBlock(cost, nullptr, blocks_of);
   };
   const auto extra_at = [&](std::size_t i) { return extra.empty() ? 0.0 : extra[i]; };
-  const double ugv_threshold = feasibility.ugv_clearance + feasibility.margin + buffer;
+  // The face patches' radius is slack enough for the UGV: half the buffer.
+  const double ugv_threshold = feasibility.ugv_clearance + feasibility.margin + 0.5 * buffer;
   const std::vector<BodyPoint> body = BodySurfacePoints(feasibility.ugv_length,
                                                         feasibility.ugv_width,
                                                         feasibility.ugv_ground_gap,
@@ -235,36 +253,98 @@ OptimizerOutcome Solve(const Trajectory& input,
                                                         kBodyPatch);
   const double uav_threshold = feasibility.uav_clearance + feasibility.margin + buffer;
   const double tether_threshold = feasibility.tether_clearance + feasibility.margin + buffer;
+  // What a clearance residual aims for: its threshold where the input keeps that, else what the
+  // input keeps (the input is valid: pushing it farther only bends the path); `add` (after a
+  // failed check) on top of the threshold.
+  const auto aim = [&](double threshold, double input_distance, double add) {
+    return add > 0.0 ? threshold + add : std::min(threshold, input_distance);
+  };
+  const auto field_distance = [&](const Eigen::Vector3d& p) { return world.field.Distance(p); };
+  // The targets of the tether points of UGV (x, y) on ground z, UAV and length.
+  const auto tether_targets = [&](const Eigen::Vector2d& ugv,
+                                  double z,
+                                  const Eigen::Vector3d& uav,
+                                  double length,
+                                  double add,
+                                  double& nearest) {
+    std::array<double, TetherClearanceResidual::kPoints> targets{};
+    nearest = std::numeric_limits<double>::infinity();
+    const Eigen::Vector3d p_WO(
+        ugv.x() + feasibility.p_GO.x(), ugv.y() + feasibility.p_GO.y(), z + feasibility.p_GO.z());
+    for (int k = 0; k < TetherClearanceResidual::kPoints; ++k) {
+      const Eigen::Vector3d p = catenary::CatenaryPointAtFraction<double>(
+          p_WO, uav, length, TetherClearanceResidual::Fraction(k));
+      const double d = field_distance(p);
+      nearest = std::min(nearest, d);
+      targets[k] = aim(tether_threshold, d, add);
+    }
+    return targets;
+  };
+  // A clearance residual is left out where the input (and the start of a re-solve) is farther
+  // than its threshold plus kActivation from the obstacles (it would stay zero), unless a
+  // failed check asks for it.
+  const auto needed = [&](double nearest, double threshold, double add) {
+    return add > 0.0 || nearest < threshold + kActivation;
+  };
 
   for (std::size_t i = 0; i < n; ++i) {
     Block& b = blocks[i];
     const double z = input.points[i].p_WG.z();
     if (w.ugv_clearance > 0.0) {
-      add(MakeUgvClearanceCost(new UgvClearanceResidual(
-              world.field, body, z, ugv_threshold + extra_at(i), w.ugv_clearance)),
-          {b.ugv.data()});
+      auto residual = std::make_unique<UgvClearanceResidual>(
+          world.field, body, z, std::vector<double>{}, w.ugv_clearance);
+      const Eigen::Vector2d xy = input.points[i].p_WG.head<2>();
+      double nearest = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < body.size(); ++k) {
+        const double d = field_distance(residual->PatchAt(xy, k));
+        nearest = std::min(nearest, d - body[k].radius);
+        residual->targets.push_back(aim(ugv_threshold + body[k].radius, d, extra_at(i)));
+      }
+      if (start != nullptr) {
+        for (std::size_t k = 0; k < body.size(); ++k) {
+          nearest = std::min(nearest,
+                             field_distance(residual->PatchAt(start->points[i].p_WG.head<2>(), k)) -
+                                 body[k].radius);
+        }
+      }
+      if (needed(nearest, ugv_threshold, extra_at(i))) {
+        add(MakeUgvClearanceCost(residual.release()), {b.ugv.data()});
+      }
     }
     if (w.ugv_traversability > 0.0) {
       add(new ceres::AutoDiffCostFunction<DrivableResidual, 1, 2>(
               new DrivableResidual(drivable, buffer, w.ugv_traversability)),
           {b.ugv.data()});
     }
-    if (w.uav_clearance > 0.0) {
+    const double uav_distance = field_distance(input.points[i].p_WA);
+    const double uav_now = start != nullptr ? field_distance(start->points[i].p_WA) : uav_distance;
+    if (w.uav_clearance > 0.0 &&
+        needed(std::min(uav_distance, uav_now), uav_threshold, extra_at(i))) {
       add(new ceres::AutoDiffCostFunction<PointClearanceResidual, 1, 3>(new PointClearanceResidual(
-              world.field, uav_threshold + extra_at(i), w.uav_clearance)),
+              world.field, aim(uav_threshold, uav_distance, extra_at(i)), w.uav_clearance)),
           {b.uav.data()});
     }
-    if (w.tether_clearance > 0.0) {
+    double tether_nearest = 0.0;
+    const std::array<double, TetherClearanceResidual::kPoints> tether_at =
+        tether_targets(input.points[i].p_WG.head<2>(),
+                       z,
+                       input.points[i].p_WA,
+                       input.points[i].tether_length,
+                       extra_at(i),
+                       tether_nearest);
+    if (start != nullptr) {
+      const TrajectoryPoint& now = start->points[i];
+      double tether_now = 0.0;
+      tether_targets(now.p_WG.head<2>(), z, now.p_WA, now.tether_length, 0.0, tether_now);
+      tether_nearest = std::min(tether_nearest, tether_now);
+    }
+    if (w.tether_clearance > 0.0 && needed(tether_nearest, tether_threshold, extra_at(i))) {
       add(new ceres::AutoDiffCostFunction<TetherClearanceResidual,
                                           TetherClearanceResidual::kPoints,
                                           2,
                                           3,
-                                          1>(
-              new TetherClearanceResidual(world.field,
-                                          z,
-                                          feasibility.p_GO,
-                                          tether_threshold + extra_at(i),
-                                          w.tether_clearance)),
+                                          1>(new TetherClearanceResidual(
+              world.field, z, feasibility.p_GO, tether_at, w.tether_clearance)),
           {b.ugv.data(), b.uav.data(), b.length.data()});
     }
     if (w.tether_length > 0.0) {
@@ -283,13 +363,41 @@ OptimizerOutcome Solve(const Trajectory& input,
     double* t = &dt[j];
     // Halfway between waypoints, where the exact check interpolates.
     const double extra_here = std::max(extra_at(j), extra_at(j + 1));
-    if (w.uav_clearance > 0.0) {
+    const TrajectoryPoint& pa = input.points[j];
+    const TrajectoryPoint& pb = input.points[j + 1];
+    const double uav_mid_distance = field_distance(0.5 * (pa.p_WA + pb.p_WA));
+    const double uav_mid_now =
+        start != nullptr ? field_distance(0.5 * (start->points[j].p_WA + start->points[j + 1].p_WA))
+                         : uav_mid_distance;
+    if (w.uav_clearance > 0.0 &&
+        needed(std::min(uav_mid_distance, uav_mid_now), uav_threshold, extra_here)) {
       add(new ceres::AutoDiffCostFunction<PointClearanceResidual, 1, 3, 3>(
-              new PointClearanceResidual(world.field, uav_threshold + extra_here, w.uav_clearance)),
+              new PointClearanceResidual(
+                  world.field, aim(uav_threshold, uav_mid_distance, extra_here), w.uav_clearance)),
           {a.uav.data(), b.uav.data()});
     }
-    if (w.tether_clearance > 0.0) {
-      const double z_mid = 0.5 * (input.points[j].p_WG.z() + input.points[j + 1].p_WG.z());
+    const double z_mid = 0.5 * (pa.p_WG.z() + pb.p_WG.z());
+    double tether_mid_nearest = 0.0;
+    const std::array<double, TetherClearanceResidual::kPoints> tether_mid =
+        tether_targets(0.5 * (pa.p_WG + pb.p_WG).head<2>(),
+                       z_mid,
+                       0.5 * (pa.p_WA + pb.p_WA),
+                       0.5 * (pa.tether_length + pb.tether_length),
+                       extra_here,
+                       tether_mid_nearest);
+    if (start != nullptr) {
+      const TrajectoryPoint& na = start->points[j];
+      const TrajectoryPoint& nb = start->points[j + 1];
+      double tether_now = 0.0;
+      tether_targets(0.5 * (na.p_WG + nb.p_WG).head<2>(),
+                     z_mid,
+                     0.5 * (na.p_WA + nb.p_WA),
+                     0.5 * (na.tether_length + nb.tether_length),
+                     0.0,
+                     tether_now);
+      tether_mid_nearest = std::min(tether_mid_nearest, tether_now);
+    }
+    if (w.tether_clearance > 0.0 && needed(tether_mid_nearest, tether_threshold, extra_here)) {
       add(new ceres::AutoDiffCostFunction<TetherClearanceResidual,
                                           TetherClearanceResidual::kPoints,
                                           2,
@@ -297,12 +405,8 @@ OptimizerOutcome Solve(const Trajectory& input,
                                           1,
                                           2,
                                           3,
-                                          1>(
-              new TetherClearanceResidual(world.field,
-                                          z_mid,
-                                          feasibility.p_GO,
-                                          tether_threshold + extra_here,
-                                          w.tether_clearance)),
+                                          1>(new TetherClearanceResidual(
+              world.field, z_mid, feasibility.p_GO, tether_mid, w.tether_clearance)),
           {a.ugv.data(),
            a.uav.data(),
            a.length.data(),
@@ -310,12 +414,13 @@ OptimizerOutcome Solve(const Trajectory& input,
            b.uav.data(),
            b.length.data()});
     }
-    if (w.ugv_equal_spacing > 0.0) {
+    // A robot that hardly moves has no spacing to keep (it would zig-zag to keep it).
+    if (w.ugv_equal_spacing > 0.0 && ugv_spacing > kMinSpacing) {
       add(new ceres::AutoDiffCostFunction<SpacingResidual<2>, 1, 2, 2>(
               new SpacingResidual<2>{.target = ugv_spacing, .weight = w.ugv_equal_spacing}),
           {a.ugv.data(), b.ugv.data()});
     }
-    if (w.uav_equal_spacing > 0.0) {
+    if (w.uav_equal_spacing > 0.0 && uav_spacing > kMinSpacing) {
       add(new ceres::AutoDiffCostFunction<SpacingResidual<3>, 1, 3, 3>(
               new SpacingResidual<3>{.target = uav_spacing, .weight = w.uav_equal_spacing}),
           {a.uav.data(), b.uav.data()});
@@ -347,12 +452,12 @@ OptimizerOutcome Solve(const Trajectory& input,
     Block& c = blocks[j + 1];
     if (w.ugv_smoothness > 0.0) {
       add(new ceres::AutoDiffCostFunction<SmoothnessResidual<2>, 2, 2, 2, 2>(
-              new SmoothnessResidual<2>{.weight = w.ugv_smoothness}),
+              new SmoothnessResidual<2>{.weight = w.ugv_smoothness * ugv_stiffness}),
           {a.ugv.data(), b.ugv.data(), c.ugv.data()});
     }
     if (w.uav_smoothness > 0.0) {
       add(new ceres::AutoDiffCostFunction<SmoothnessResidual<3>, 3, 3, 3, 3>(
-              new SmoothnessResidual<3>{.weight = w.uav_smoothness}),
+              new SmoothnessResidual<3>{.weight = w.uav_smoothness * uav_stiffness}),
           {a.uav.data(), b.uav.data(), c.uav.data()});
     }
     if (w.ugv_acceleration > 0.0) {
@@ -388,6 +493,8 @@ OptimizerOutcome Solve(const Trajectory& input,
 
   ceres::Solver::Options options;
   options.max_num_iterations = config.max_iterations;
+  // A path needs no more precision than a relative cost change of 1e-4 per step.
+  options.function_tolerance = kFunctionTolerance;
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   options.minimizer_progress_to_stdout = false;
   options.logging_type = ceres::SILENT;
@@ -438,7 +545,7 @@ OptimizerOutcome OptimizeTrajectory(const Trajectory& input,
                                     double buffer) {
   std::vector<double> extra;
   OptimizerOutcome outcome =
-      Solve(input, world, drivable, feasibility, limits, config, buffer, extra);
+      Solve(input, world, drivable, feasibility, limits, config, buffer, extra, nullptr);
   for (int round = 0; round < kContinuationRounds && outcome.usable && find_violations; ++round) {
     const std::vector<WaypointSpan> spans = find_violations(outcome.trajectory);
     if (spans.empty()) break;
@@ -452,8 +559,8 @@ OptimizerOutcome OptimizeTrajectory(const Trajectory& input,
         extra[i] += kContinuationStep;
       }
     }
-    OptimizerOutcome next =
-        Solve(input, world, drivable, feasibility, limits, config, buffer, extra);
+    OptimizerOutcome next = Solve(
+        input, world, drivable, feasibility, limits, config, buffer, extra, &outcome.trajectory);
     if (!next.usable) break;
     next.message += " (after " + std::to_string(round + 1) + " re-solve(s) aiming farther)";
     outcome = std::move(next);

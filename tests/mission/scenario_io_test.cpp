@@ -58,6 +58,7 @@ Scenario EveryFieldChanged() {
   s.planner.stop_rule = StopRule::kIterations;
   s.planner.iterations = 1234;
   s.optimizer.enabled = false;
+  s.optimizer.shortcut = false;
   s.optimizer.weights.tether_length = 0.0;
   s.sim.backend = TetherBackend::kExact;
   s.sim.winch_mode = WinchMode::kPtr;

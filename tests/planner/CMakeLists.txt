@@ -10,6 +10,11 @@ marsupial_test(planner_cost_functors_test SOURCES cost_functors_test.cpp
                DEPS marsupial::planner Ceres::ceres LABEL unit)
 target_include_directories(planner_cost_functors_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 
+marsupial_test(planner_trajectory_optimizer_test SOURCES trajectory_optimizer_test.cpp
+               DEPS marsupial::planner LABEL unit)
+target_include_directories(planner_trajectory_optimizer_test PRIVATE
+                           ${PROJECT_SOURCE_DIR}/planner/src)
+
 marsupial_test(planner_plan_test SOURCES plan_test.cpp DEPS marsupial::planner LABEL unit)
 
 # Runs the marsupial executable twice.

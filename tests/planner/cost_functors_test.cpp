@@ -87,8 +87,12 @@ TEST_F(CostFunctors, PointClearanceResidualAtTheMidpoint) {
 }
 
 TEST_F(CostFunctors, UgvClearanceResidual) {
-  const std::unique_ptr<ceres::CostFunction> cost(MakeUgvClearanceCost(new UgvClearanceResidual(
-      field_, BodySurfacePoints(0.8, 0.6, 0.1, 1.1, 0.3, 0.2), 0.0137, 0.9, 10.0)));
+  const std::unique_ptr<ceres::CostFunction> cost(
+      MakeUgvClearanceCost(new UgvClearanceResidual(field_,
+                                                    BodySurfacePoints(0.8, 0.6, 0.1, 1.1, 0.3, 0.2),
+                                                    0.0137,
+                                                    std::vector<double>(94, 1.05),
+                                                    10.0)));
   EXPECT_EQ(cost->num_residuals(), 94);
   ExpectGradientsMatch(*cost, {{0.2123, 0.3171}});
 }

@@ -48,6 +48,7 @@ void VisitFields(OptimizerWeights& c, V&& v) {
 /// The trajectory optimiser's settings: the `optimizer` block of a scenario.
 struct OptimizerConfig {
   bool enabled = true;         ///< Optimise the planned path (otherwise only time it).
+  bool shortcut = true;        ///< Straighten the path by partial shortcuts before the solve.
   int max_iterations = 100;    ///< Solver iterations, >= 1.
   OptimizerWeights weights{};  ///< Residual weights.
 
@@ -59,6 +60,7 @@ struct OptimizerConfig {
 template <class V>
 void VisitFields(OptimizerConfig& c, V&& v) {
   v("enabled", c.enabled);
+  v("shortcut", c.shortcut);
   v("max_iterations", c.max_iterations);
   v("weights", c.weights);
 }
