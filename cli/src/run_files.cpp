@@ -83,6 +83,7 @@ nlohmann::ordered_json SummaryJson(const sim::SimSummary& summary, WinchMode win
       {"backend", std::string(EnumName(summary.backend))},
       {"step", summary.step_s},
       {"steps", summary.steps},
+      {"tether_step_min", summary.tether_step_min_s},
       {"winch_mode", std::string(EnumName(winch_mode))},
   };
 }

@@ -42,11 +42,11 @@ std::optional<HangingStart> CatenaryStart(const TetherLayout& layout,
     const Eigen::Vector3d& from = start.p_W_joints.back();
     double lo = s + l;
     double hi = std::min(length, s + 2.0 * l);
-    if ((at(hi) - from).norm() > l) {
-      for (int it = 0; it < 60; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        ((at(mid) - from).norm() < l ? lo : hi) = mid;
-      }
+    // A curve that stays within the sphere folds back (a tether piled on the ground).
+    if ((at(hi) - from).norm() < l) return std::nullopt;
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      ((at(mid) - from).norm() < l ? lo : hi) = mid;
     }
     s = hi;
     start.p_W_joints.push_back(at(s));

@@ -2,6 +2,7 @@
 // QuickStep.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <utility>
@@ -86,6 +87,7 @@ class OdeTether final : public TetherPhysics {
   int contact_count() const override { return contact_count_; }
   int element_count() const override { return static_cast<int>(elements_.size()); }
   std::string Divergence() const override;
+  double min_step_s() const override { return min_step_s_; }
 
  private:
   struct Element {
@@ -143,6 +145,7 @@ class OdeTether final : public TetherPhysics {
   Eigen::Vector3d uav_force_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d drum_force_ = Eigen::Vector3d::Zero();
   int contact_count_ = 0;
+  double min_step_s_ = std::numeric_limits<double>::infinity();
 };
 
 OdeTether::OdeTether(const TetherInit& init)
@@ -467,6 +470,7 @@ void OdeTether::AddContacts() {
 }
 
 void OdeTether::Step(double dt) {
+  min_step_s_ = std::min(min_step_s_, dt);
   ApplyLength();
   ApplyStiffness();
   AddContacts();

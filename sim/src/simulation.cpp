@@ -356,13 +356,15 @@ void Simulation::Impl::UpdateTargets() {
   ugv_command.yaw = live_ugv ? ugv.yaw : w.yaw_WG;
 
   // Winch target: rtta k x distance or the planned length, never shorter than the straight
-  // distance plus the margin, and within what the drum holds.
+  // distance plus the margin, and within what the drum holds. A planned length must also
+  // reach the UAV's target: an inextensible tether would otherwise hold the UAV short of it.
   const double distance = (uav.p_WA - Outlet()).norm();
-  double target =
-      model.sim.winch_mode == WinchMode::kRtta ? model.sim.rtta_k * distance : w.tether_length;
+  const bool rtta = model.sim.winch_mode == WinchMode::kRtta && !live_length;
+  const double needed = rtta ? distance : std::max(distance, (uav_command.p_WA - Outlet()).norm());
+  double target = rtta ? model.sim.rtta_k * distance : w.tether_length;
   if (live_length) target = *live_length;
-  const bool short_target = target < distance;
-  if (short_target) target = distance * (1.0 + model.sim.short_length_margin);
+  const bool short_target = target < needed;
+  if (short_target) target = needed * (1.0 + model.sim.short_length_margin);
   if (raised.Update(short_target, t) == Episode::Edge::kBegin) {
     Emit("length_raised", wp, target, "target shorter than the outlet-to-UAV distance");
   }
@@ -677,6 +679,7 @@ SimSummary Simulation::summary() const {
   summary.backend = s.model.sim.backend;
   summary.step_s = s.dt;
   summary.steps = s.steps;
+  summary.tether_step_min_s = std::min(s.dt, s.tether->min_step_s());
   summary.message = s.message;
   return summary;
 }

@@ -69,6 +69,9 @@ class TetherPhysics {
   virtual int element_count() const = 0;
   /// Empty while the chain is sound; else why it diverged (NaN, speed, joint gap).
   virtual std::string Divergence() const = 0;
+  /// Shortest step the backend has taken so far [s]: the physics step, or a shorter sub-step
+  /// its stability limit asked for.
+  virtual double min_step_s() const = 0;
 };
 
 /// The ODE backend: capsule bodies, ball joints, implicit damping motors, QuickStep.

@@ -165,9 +165,11 @@ TEST(SimulateCommand, FollowsCommandsWrittenIntoANamedPipeDuringTheRun) {
     EXPECT_EQ(write(fd, text.data(), text.size()), static_cast<ssize_t>(text.size()));
     close(fd);
   });
-  const ProcessResult run = RunMarsupial("simulate " + HoverMission(dir).string() + " --commands " +
-                                             fifo.string() + " -o " + (dir / "run").string(),
-                                         true);
+  // Paced to the wall clock, so the run is still going when the writer comes.
+  const ProcessResult run =
+      RunMarsupial("simulate " + HoverMission(dir).string() + " --realtime --commands " +
+                       fifo.string() + " -o " + (dir / "run").string(),
+                   true);
   writer.join();
   ExpectLiveTargetReached(dir / "run", run);
 }

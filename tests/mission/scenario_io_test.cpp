@@ -60,7 +60,7 @@ Scenario EveryFieldChanged() {
   s.optimizer.enabled = false;
   s.optimizer.shortcut = false;
   s.optimizer.weights.tether_length = 0.0;
-  s.sim.backend = TetherBackend::kExact;
+  s.sim.backend = TetherBackend::kOde;
   s.sim.winch_mode = WinchMode::kPtr;
   s.sim.step_s = 1e-4;
   s.sim.realtime = true;
@@ -105,7 +105,7 @@ TEST(FormatScenario, WritesEveryBlockWithItsDefaults) {
                                "  linear_density: 0.06666666666666667\n",
                                "  planner: rrtstar\n",
                                "  stop_rule: converged\n",
-                               "\nsim:\n  backend: ode\n  step: 0.001\n",
+                               "\nsim:\n  backend: exact\n  step: 0.001\n",
                                "  realtime: false\n",
                                "\nseed: 0\n"}) {
     EXPECT_NE(text.find(expected), std::string::npos) << expected << " not in\n" << text;

@@ -71,21 +71,23 @@ TEST(CatenaryStart, PullIsTheTensionAlongTheTetherAtTheUav) {
   EXPECT_NEAR(f.y(), 0.0, 1e-12);
 }
 
-TEST(CatenaryStart, LiesOnTheGroundAndRefusesATautTether) {
+TEST(CatenaryStart, LiesOnTheGroundAndRefusesTautOrFoldedTethers) {
   const TetherLayout layout = Layout(200, 0.15);
+  const double density = 0.01 / 0.15;
   const Eigen::Vector3d p_WO(0.0, 0.0, 1.25);
-  const Eigen::Vector3d p_WA(5.0, 0.0, 6.25);
-  const double length = 25.0;
-  const auto start = CatenaryStart(layout, 0.01 / 0.15, p_WA, p_WO, length, 0.0);
+  const Eigen::Vector3d p_WA(10.0, 0.0, 6.25);
+  const auto start = CatenaryStart(layout, density, p_WA, p_WO, 14.0, 0.0);
   ASSERT_TRUE(start.has_value());
   int on_ground = 0;
   for (const auto& q : start->p_W_joints) {
     EXPECT_GE(q.z(), -1e-9);
     if (q.z() < 1e-9) ++on_ground;
   }
-  EXPECT_GT(on_ground, 10);
-  EXPECT_FALSE(
-      CatenaryStart(layout, 0.01 / 0.15, p_WA, p_WO, (p_WA - p_WO).norm(), 0.0).has_value());
+  EXPECT_GT(on_ground, 10);  // 2.9 m lie on the ground.
+  EXPECT_FALSE(CatenaryStart(layout, density, p_WA, p_WO, (p_WA - p_WO).norm(), 0.0).has_value());
+  // 25 m over 5 m: the lying part would fold back under the hanging one.
+  const Eigen::Vector3d near(5.0, 0.0, 6.25);
+  EXPECT_FALSE(CatenaryStart(layout, density, near, p_WO, 25.0, 0.0).has_value());
 }
 
 }  // namespace

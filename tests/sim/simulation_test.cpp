@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "marsupial/mission/input_error.hpp"
+#include "marsupial/sim/exact_chain.hpp"
 #include "marsupial/sim/live_command.hpp"
 #include "marsupial/sim/recorder.hpp"
 
@@ -217,6 +218,31 @@ TEST_P(AirborneStart, StartShapeOfTheWrongSizeIsRefused) {
   options.deployed_length = 5.0;
   options.initial_joints = std::vector<Eigen::Vector3d>{{3, 0, 4}, {0, 0, 1.25}};
   EXPECT_THROW(Simulation(model, mission, std::move(options)), InputError);
+}
+
+TEST(Simulation, ExactBackendSubStepsAStepLongerThanItsLimit) {
+  SimConfig sim;
+  sim.backend = TetherBackend::kExact;
+  sim.step_s = 0.02;  // Twice the chain's longest step.
+  sim.uav_tolerance = 1e-9;
+  sim.waypoint_timeout_s = 1e9;
+  sim.max_sim_time_s = 3.0;
+  const Model model = MakeModel(RobotConfig{}, TetherConfig{}, sim);
+  const Eigen::Vector3d p_WA(6.0, 0.0, 7.25);
+  Mission mission;
+  mission.waypoints.push_back(
+      {.p_WG = {0, 0, 0}, .yaw_WG = 0.0, .p_WA = p_WA, .tether_length = 10.0});
+  SimulationOptions options;
+  options.uav_start = p_WA;
+  options.deployed_length = 10.0;
+  Simulation run(model, mission, std::move(options));
+  while (run.Step() == SimStatus::kRunning) {
+  }
+  const SimSummary summary = run.summary();
+  EXPECT_EQ(summary.status, SimStatus::kTimedOut) << summary.message;
+  EXPECT_DOUBLE_EQ(summary.step_s, 0.02);
+  EXPECT_LE(summary.tether_step_min_s, ExactChainParams{}.max_step_s);
+  EXPECT_LT((run.uav().p_WA - p_WA).norm(), 0.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends,

@@ -2,6 +2,7 @@
 // bodies through their mobility at the anchors.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <vector>
@@ -53,6 +54,7 @@ class ExactTether final : public TetherPhysics {
   int contact_count() const override { return contact_count_; }
   int element_count() const override { return chain_->size(); }
   std::string Divergence() const override { return divergence_; }
+  double min_step_s() const override { return min_step_s_; }
 
  private:
   ChainEnd EndOf(const TetherAnchor& anchor, bool free) const;
@@ -75,6 +77,7 @@ class ExactTether final : public TetherPhysics {
   Eigen::Vector3d uav_force_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d drum_force_ = Eigen::Vector3d::Zero();
   int contact_count_ = 0;
+  double min_step_s_ = std::numeric_limits<double>::infinity();
   std::string divergence_;
 };
 
@@ -181,6 +184,7 @@ void ExactTether::SubStep(double h, double target, double fraction) {
   const ChainStepResult r =
       chain_->Step(h, drum, uav, payout, chain_contacts_, model_->tether.friction);
   contact_count_ = r.contacts;
+  min_step_s_ = std::min(min_step_s_, r.step_s);
   uav_force_ = r.f_W_b;
   drum_force_ = r.f_W_a;
   if (r.status != ChainStepStatus::kOk && divergence_.empty()) {

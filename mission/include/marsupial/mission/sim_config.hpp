@@ -126,11 +126,11 @@ void VisitFields(ControllerGains& c, V&& v) {
 
 /// The simulator's configuration: the `sim` block of a scenario.
 struct SimConfig {
-  TetherBackend backend = TetherBackend::kOde;  ///< Tether physics.
-  double step_s = 0.001;                        ///< Physics step [s], > 0.
-  int ode_iterations = 50;                      ///< QuickStep iterations (ode backend), >= 1.
-  OdeJoint ode_joint = OdeJoint::kBall;         ///< Element-to-element joints (ode backend).
-  WinchMode winch_mode = WinchMode::kRtta;      ///< Source of the winch's target length.
+  TetherBackend backend = TetherBackend::kExact;  ///< Tether physics.
+  double step_s = 0.001;                          ///< Physics step [s], > 0.
+  int ode_iterations = 50;                        ///< QuickStep iterations (ode backend), >= 1.
+  OdeJoint ode_joint = OdeJoint::kBall;           ///< Element-to-element joints (ode backend).
+  WinchMode winch_mode = WinchMode::kRtta;        ///< Source of the winch's target length.
   double rtta_k = 1.05;  ///< rtta: target length = k x outlet-to-UAV distance, >= 1.
   /// A target length below the straight distance d is raised to d x (1 + margin), >= 0.
   double short_length_margin = 0.02;

@@ -20,7 +20,7 @@ struct HangingStart {
 
 /// The catenary of `length` [m] from the outlet p_WO to the UAV p_WA, lying on flat ground at
 /// `ground_z` [m] where it reaches it; nullopt when it is taut (length within 1e-9 of the
-/// distance) or has no solution.
+/// distance), has no solution, or lies folded back on itself on the ground.
 std::optional<HangingStart> CatenaryStart(const TetherLayout& layout,
                                           double linear_density,
                                           const Eigen::Vector3d& p_WA,

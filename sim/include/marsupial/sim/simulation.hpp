@@ -36,6 +36,9 @@ struct SimSummary {
   TetherBackend backend = TetherBackend::kOde;
   double step_s = 0.0;  ///< Physics step [s].
   long long steps = 0;  ///< Physics steps taken.
+  /// Shortest step the tether backend took [s]: step_s, or shorter sub-steps of the exact
+  /// backend where the tether's tension needed them.
+  double tether_step_min_s = 0.0;
   std::string message;  ///< Why it stopped when not completed (the divergence's step and reason).
 };
 
