@@ -567,6 +567,22 @@ void ExactChain::SolveContacts(double h, double friction) {
         free_v_[i] + minv_[i] * (sol_[2 * i] - sol_[2 * i + 2] + element_impulse_[i]);
     return v_center + sol_[2 * i + 1].cross(arm_of(contact, i));
   };
+  // Per contact, constant over the iterations: the arm from the element's centre, the free
+  // mobility of the element at the point times its number of contacts (an upper bound on the
+  // chain's, so the iterations undershoot and converge) and the normal velocity aimed at.
+  contact_arm_.resize(contacts_.size());
+  contact_mobility_.resize(contacts_.size());
+  contact_target_.resize(contacts_.size());
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    const int i = n - 1 - contacts_[c].element_from_b;
+    if (i < 0 || i >= n) continue;
+    const Vector3d arm = arm_of(contacts_[c], i);
+    const double inertia = inertia_t_[i] + h * 2.0 * params_.joint_damping;
+    contact_arm_[c] = arm;
+    contact_mobility_[c] = (minv_[i] + arm.squaredNorm() / inertia) * per_element[i];
+    const double gap = contact_gap_[c];
+    contact_target_[c] = gap >= 0.0 ? -gap / h : -0.2 * gap / h;
+  }
   constexpr int kIterations = 30;
   for (int iteration = 0; iteration <= kIterations; ++iteration) {
     bool changed = false;
@@ -574,15 +590,12 @@ void ExactChain::SolveContacts(double h, double friction) {
       const ChainContact& contact = contacts_[c];
       const int i = n - 1 - contact.element_from_b;
       if (i < 0 || i >= n) continue;
-      const Vector3d u = point_velocity(contact, i);
-      // Free mobility of the element at the point, times its number of contacts: an upper
-      // bound on the chain's, so the iterations undershoot and converge.
-      const Vector3d arm = arm_of(contact, i);
-      const double inertia = inertia_t_[i] + h * 2.0 * params_.joint_damping;
-      const double mobility = (minv_[i] + arm.squaredNorm() / inertia) * per_element[i];
+      const Vector3d v_center =
+          free_v_[i] + minv_[i] * (sol_[2 * i] - sol_[2 * i + 2] + element_impulse_[i]);
+      const Vector3d u = v_center + sol_[2 * i + 1].cross(contact_arm_[c]);
+      const double mobility = contact_mobility_[c];
       const Vector3d& normal = contact.n_W;
-      const double gap = contact_gap_[c];
-      const double target = gap >= 0.0 ? -gap / h : -0.2 * gap / h;
+      const double target = contact_target_[c];
       const Vector3d impulse = contact_impulse_[c];
       const double lambda_n =
           std::max(0.0, impulse.dot(normal) - (u.dot(normal) - target) / mobility);
@@ -606,7 +619,7 @@ void ExactChain::SolveContacts(double h, double friction) {
       element_impulse_[i] += contact_impulse_[c];
       rhs_[2 * i] += dv;
       rhs_[2 * i + 2] -= dv;
-      rhs_[2 * i + 1] += arm_of(contacts_[c], i).cross(contact_impulse_[c]);
+      rhs_[2 * i + 1] += contact_arm_[c].cross(contact_impulse_[c]);
     }
     Solve();
     BackSubstitute();

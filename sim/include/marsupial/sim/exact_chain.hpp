@@ -181,6 +181,8 @@ class ExactChain {
   std::vector<Eigen::Vector3d> contact_impulse_;
   std::vector<Eigen::Vector3d> rhs_base_, element_impulse_;
   std::vector<int> contacts_per_element_;
+  std::vector<Eigen::Vector3d> contact_arm_;
+  std::vector<double> contact_mobility_, contact_target_;
   int active_contacts_ = 0;
 };
 
