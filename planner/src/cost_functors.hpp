@@ -272,8 +272,8 @@ Eigen::Matrix<T, 3, 1> OutletOf(const T* ugv, double z_ground, const Eigen::Vect
   return {ugv[0] + T(p_GO.x()), ugv[1] + T(p_GO.y()), T(z_ground + p_GO.z())};
 }
 
-/// Catenary points at `fractions` of the tether (derivatives through the catenary formulas)
-/// kept `threshold` from the obstacles: one hinge per point.
+/// Catenary points at `fractions` of the tether (derivatives through the catenary formulas,
+/// solved once per evaluation) kept `threshold` from the obstacles: one hinge per point.
 struct TetherClearanceResidual {
   static constexpr int kPoints = 12;
   TetherClearanceResidual(const maps::DistanceField& field,
@@ -303,9 +303,10 @@ struct TetherClearanceResidual {
   bool operator()(const T* ugv, const T* uav, const T* length, T* r) const {
     const Eigen::Matrix<T, 3, 1> p_WO = OutletOf(ugv, z_ground, p_GO);
     const Eigen::Matrix<T, 3, 1> p_WA(uav[0], uav[1], uav[2]);
+    // One catenary solve gives every point.
+    const catenary::CatenaryCurve<T> curve(p_WO, p_WA, length[0]);
     for (int k = 0; k < kPoints; ++k) {
-      const Eigen::Matrix<T, 3, 1> p =
-          catenary::CatenaryPointAtFraction<T>(p_WO, p_WA, length[0], Fraction(k));
+      const Eigen::Matrix<T, 3, 1> p = curve.PointAt(Fraction(k));
       T d;
       distance(p.data(), &d);
       r[k] = Hinge(T(targets[k]) - d, weight);

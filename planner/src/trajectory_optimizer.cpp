@@ -271,9 +271,9 @@ OptimizerOutcome Solve(const Trajectory& input,
     nearest = std::numeric_limits<double>::infinity();
     const Eigen::Vector3d p_WO(
         ugv.x() + feasibility.p_GO.x(), ugv.y() + feasibility.p_GO.y(), z + feasibility.p_GO.z());
+    const catenary::CatenaryCurve<double> curve(p_WO, uav, length);
     for (int k = 0; k < TetherClearanceResidual::kPoints; ++k) {
-      const Eigen::Vector3d p = catenary::CatenaryPointAtFraction<double>(
-          p_WO, uav, length, TetherClearanceResidual::Fraction(k));
+      const Eigen::Vector3d p = curve.PointAt(TetherClearanceResidual::Fraction(k));
       const double d = field_distance(p);
       nearest = std::min(nearest, d);
       targets[k] = aim(tether_threshold, d, add);

@@ -187,6 +187,28 @@ TEST_F(CostFunctors, TetherClearanceResidualHalfwayBetweenWaypoints) {
       cost, {{-1.3, 0.1}, {0.4, 0.2, 2.1}, {1.12 * d}, {-1.1, 0.1}, {0.6, 0.4, 2.3}, {1.18 * d}});
 }
 
+TEST_F(CostFunctors, TetherClearanceResidualPointsMatchOneSolvePerPoint) {
+  const Eigen::Vector3d p_GO(0, 0, 1.25);
+  const TetherClearanceResidual residual(field_, 0.0, p_GO, 3.0, 10.0);
+  const double ugv[2] = {-1.2, 0.1};
+  const Eigen::Vector3d p_WO(ugv[0], ugv[1], 1.25);
+  // Slack, taut (the chord) and vertical tethers.
+  for (const Eigen::Vector3d& p_WA :
+       {Eigen::Vector3d(0.5, 0.3, 2.2), Eigen::Vector3d(-1.2, 0.1, 3.0)}) {
+    const double d = (p_WA - p_WO).norm();
+    for (const double length : {1.15 * d, 0.99 * d, 1.6 * d}) {
+      const double uav[3] = {p_WA.x(), p_WA.y(), p_WA.z()};
+      double r[TetherClearanceResidual::kPoints];
+      ASSERT_TRUE(residual(ugv, uav, &length, r));
+      for (int k = 0; k < TetherClearanceResidual::kPoints; ++k) {
+        const Eigen::Vector3d p = catenary::CatenaryPointAtFraction<double>(
+            p_WO, p_WA, length, TetherClearanceResidual::Fraction(k));
+        EXPECT_DOUBLE_EQ(r[k], 10.0 * std::max(0.0, 3.0 - field_.Distance(p))) << k;
+      }
+    }
+  }
+}
+
 TEST_F(CostFunctors, TetherLengthResidual) {
   const ceres::AutoDiffCostFunction<TetherLengthResidual, 2, 2, 3, 1> cost(
       new TetherLengthResidual{.z_ground = 0.0,

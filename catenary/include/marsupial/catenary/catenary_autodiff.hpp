@@ -103,39 +103,114 @@ T CatenaryParameter(const T& h, const T& v, const T& L, int iterations = 6) {
   return h / (2.0 * SolveSinhc(SinhcRatioMinusOne(h, v, d, L), iterations));
 }
 
-/// Point at `fraction` (0..1) of the arclength from O, in the vertical plane through O and A:
-/// (x along the horizontal from O toward A, z up), both measured from O. h >= 0, L > 0. A taut
-/// tether (L <= distance) is the straight chord; a vertical one (h <= kVerticalSpanRatio L) two
-/// straight strands meeting at its lowest point. Ground contact is not modelled here.
+/// A tether of length L over horizontal span h >= 0 and rise v, L > 0, solved once for any
+/// number of points along it. Points lie in the vertical plane through O and A: (x along the
+/// horizontal from O toward A, z up), both measured from O. A taut tether (L <= distance) is the
+/// straight chord; a vertical one (h <= kVerticalSpanRatio L) two straight strands meeting at its
+/// lowest point. Ground contact is not modelled here.
+template <typename T>
+class PlanarCatenaryCurve {
+ public:
+  PlanarCatenaryCurve(const T& h, const T& v, const T& L, int iterations = 6)
+      : h_(h), v_(v), L_(L) {
+    using std::sinh;
+    using std::sqrt;
+    const T d = sqrt(h * h + v * v);
+    if (L <= d) {
+      shape_ = Shape::kChord;
+      return;
+    }
+    if (h <= kVerticalSpanRatio * L) {
+      shape_ = Shape::kVertical;
+      down_ = 0.5 * (L - v);  // strand from O down to the lowest point
+      return;
+    }
+    shape_ = Shape::kCatenary;
+    const T alpha = SolveSinhc(SinhcRatioMinusOne(h, v, d, L), iterations);
+    a_ = h / (2.0 * alpha);
+    u_outlet_ = AtanhRatio(v, L) - alpha;
+    sigma_outlet_ = a_ * sinh(u_outlet_);  // signed arclength of O from the vertex
+    y_outlet_ = sqrt(a_ * a_ + sigma_outlet_ * sigma_outlet_);
+  }
+
+  /// Point at `fraction` (0..1) of the arclength from O [m].
+  Eigen::Matrix<T, 2, 1> PointAt(double fraction) const {
+    using std::sqrt;
+    const T s = fraction * L_;
+    if (shape_ == Shape::kChord) return Eigen::Matrix<T, 2, 1>(fraction * h_, fraction * v_);
+    if (shape_ == Shape::kVertical) {
+      if (s <= down_) return Eigen::Matrix<T, 2, 1>(0.5 * h_ * s / down_, -s);
+      return Eigen::Matrix<T, 2, 1>(0.5 * h_ + 0.5 * h_ * (s - down_) / (L_ - down_),
+                                    s - 2.0 * down_);
+    }
+    const T sigma = sigma_outlet_ + s;
+    const T y = sqrt(a_ * a_ + sigma * sigma);
+    // Angle travelled from O, without cancellation when both points lie on one side of the vertex.
+    T delta;
+    if (sigma * sigma_outlet_ > 0.0) {
+      delta = AsinhOf(T(s * (sigma + sigma_outlet_) / (sigma * y_outlet_ + sigma_outlet_ * y)));
+    } else {
+      delta = AsinhOf(T(sigma / a_)) - u_outlet_;
+    }
+    return Eigen::Matrix<T, 2, 1>(a_ * delta, s * (sigma + sigma_outlet_) / (y + y_outlet_));
+  }
+
+ private:
+  enum class Shape { kChord, kVertical, kCatenary };
+  Shape shape_ = Shape::kChord;
+  T h_;
+  T v_;
+  T L_;
+  T down_{};          // vertical: arclength from O to the lowest point [m]
+  T a_{};             // catenary parameter [m]
+  T u_outlet_{};      // sinh(u_outlet) a is O's signed arclength from the vertex
+  T sigma_outlet_{};  // [m]
+  T y_outlet_{};      // O's height above the directrix [m]
+};
+
+/// Point at `fraction` (0..1) of the arclength from O of PlanarCatenaryCurve(h, v, L) [m].
 template <typename T>
 Eigen::Matrix<T, 2, 1> PlanarPointAtFraction(
     const T& h, const T& v, const T& L, double fraction, int iterations = 6) {
-  using std::sinh;
-  using std::sqrt;
-  const T d = sqrt(h * h + v * v);
-  const T s = fraction * L;
-  if (L <= d) return Eigen::Matrix<T, 2, 1>(fraction * h, fraction * v);
-  if (h <= kVerticalSpanRatio * L) {
-    const T down = 0.5 * (L - v);  // strand from O down to the lowest point
-    if (s <= down) return Eigen::Matrix<T, 2, 1>(0.5 * h * s / down, -s);
-    return Eigen::Matrix<T, 2, 1>(0.5 * h + 0.5 * h * (s - down) / (L - down), s - 2.0 * down);
-  }
-  const T alpha = SolveSinhc(SinhcRatioMinusOne(h, v, d, L), iterations);
-  const T a = h / (2.0 * alpha);
-  const T u_outlet = AtanhRatio(v, L) - alpha;
-  const T sigma_outlet = a * sinh(u_outlet);  // signed arclength of O from the vertex
-  const T sigma = sigma_outlet + s;
-  const T y_outlet = sqrt(a * a + sigma_outlet * sigma_outlet);
-  const T y = sqrt(a * a + sigma * sigma);
-  // Angle travelled from O, without cancellation when both points lie on one side of the vertex.
-  T delta;
-  if (sigma * sigma_outlet > 0.0) {
-    delta = AsinhOf(T(s * (sigma + sigma_outlet) / (sigma * y_outlet + sigma_outlet * y)));
-  } else {
-    delta = AsinhOf(T(sigma / a)) - u_outlet;
-  }
-  return Eigen::Matrix<T, 2, 1>(a * delta, s * (sigma + sigma_outlet) / (y + y_outlet));
+  return PlanarCatenaryCurve<T>(h, v, L, iterations).PointAt(fraction);
 }
+
+/// A tether of length L hanging from p_WO to p_WA (world frame, z up) [m], solved once for any
+/// number of points along it.
+template <typename T>
+class CatenaryCurve {
+ public:
+  CatenaryCurve(const Eigen::Matrix<T, 3, 1>& p_WO,
+                const Eigen::Matrix<T, 3, 1>& p_WA,
+                const T& L,
+                int iterations = 6)
+      : p_WO_(p_WO),
+        dx_(p_WA.x() - p_WO.x()),
+        dy_(p_WA.y() - p_WO.y()),
+        h_(HorizontalSpan(dx_, dy_)),
+        planar_(h_, T(p_WA.z() - p_WO.z()), L, iterations) {}
+
+  /// Point at `fraction` (0..1) of the arclength from O [m].
+  Eigen::Matrix<T, 3, 1> PointAt(double fraction) const {
+    const Eigen::Matrix<T, 2, 1> q = planar_.PointAt(fraction);
+    if (!(h_ > 0.0)) return Eigen::Matrix<T, 3, 1>(p_WO_.x(), p_WO_.y(), p_WO_.z() + q.y());
+    const T scale = q.x() / h_;
+    return Eigen::Matrix<T, 3, 1>(
+        p_WO_.x() + scale * dx_, p_WO_.y() + scale * dy_, p_WO_.z() + q.y());
+  }
+
+ private:
+  static T HorizontalSpan(const T& dx, const T& dy) {
+    using std::sqrt;
+    const T h2 = dx * dx + dy * dy;
+    return h2 > 0.0 ? T(sqrt(h2)) : T(0.0);
+  }
+  Eigen::Matrix<T, 3, 1> p_WO_;
+  T dx_;
+  T dy_;
+  T h_;
+  PlanarCatenaryCurve<T> planar_;
+};
 
 /// Point at `fraction` (0..1) of the arclength from O of a tether of length L hanging from
 /// p_WO to p_WA (world frame, z up) [m].
@@ -145,16 +220,7 @@ Eigen::Matrix<T, 3, 1> CatenaryPointAtFraction(const Eigen::Matrix<T, 3, 1>& p_W
                                                const T& L,
                                                double fraction,
                                                int iterations = 6) {
-  using std::sqrt;
-  const T dx = p_WA.x() - p_WO.x();
-  const T dy = p_WA.y() - p_WO.y();
-  const T h2 = dx * dx + dy * dy;
-  const T v = p_WA.z() - p_WO.z();
-  const T h = h2 > 0.0 ? T(sqrt(h2)) : T(0.0);
-  const Eigen::Matrix<T, 2, 1> q = PlanarPointAtFraction(h, v, L, fraction, iterations);
-  if (!(h > 0.0)) return Eigen::Matrix<T, 3, 1>(p_WO.x(), p_WO.y(), p_WO.z() + q.y());
-  const T scale = q.x() / h;
-  return Eigen::Matrix<T, 3, 1>(p_WO.x() + scale * dx, p_WO.y() + scale * dy, p_WO.z() + q.y());
+  return CatenaryCurve<T>(p_WO, p_WA, L, iterations).PointAt(fraction);
 }
 
 }  // namespace marsupial::catenary
