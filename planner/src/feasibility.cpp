@@ -12,6 +12,7 @@
 #include "marsupial/planner/tether_search.hpp"
 
 #include "field_bounds.hpp"
+#include "voxel_index.hpp"
 
 namespace marsupial::planner {
 namespace {
@@ -20,6 +21,9 @@ constexpr int kMinTetherPoints = 8;
 constexpr int kMaxTetherPoints = 400;
 // The UGV body's field bound is refined down to cells this size [m].
 constexpr double kUgvFinestCell = 0.04;
+// The exact UGV body distance is searched this far beyond the needed clearance [m], so that a
+// motion check can skip the states within the excess.
+constexpr double kUgvExactReach = 0.1;
 
 // Clearance beyond `required` along a catenary at points at most `spacing` apart in arclength,
 // stepping farther where the clearance excess allows (a point at arclength Δs from a checked one is
@@ -105,11 +109,14 @@ std::optional<double> FeasibilityChecker::GroundHeight(const Eigen::Vector2d& xy
 }
 
 double FeasibilityChecker::UgvClearance(const Eigen::Vector3d& p_WG) const {
-  return UgvClearance(p_WG, options_.ugv_clearance + options_.margin);
+  return UgvClearance(p_WG, options_.ugv_clearance);
 }
 
 // The body box at the plan's heading, from the field: cells of it lie in the balls through their
-// corners, split where their bound falls below `needed` (field_bounds.hpp).
+// corners, split where their bound falls below `needed` plus the margin (field_bounds.hpp). The
+// field also counts the voxels at and under the floor the UGV stands on, so a bound below that is
+// settled by the exact distance to the voxels above the floor (the rule VerifyPath applies),
+// which needs no margin.
 double FeasibilityChecker::UgvClearance(const Eigen::Vector3d& p_WG, double needed) const {
   const double bottom = options_.ugv_ground_gap;
   const double top = std::max(options_.ugv_height, options_.ugv_ground_gap + 1e-3);
@@ -118,7 +125,16 @@ double FeasibilityChecker::UgvClearance(const Eigen::Vector3d& p_WG, double need
   X_WB.translation() = p_WG + Eigen::Vector3d(0.0, 0.0, 0.5 * (bottom + top));
   const Eigen::Vector3d half(
       0.5 * options_.ugv_length, 0.5 * options_.ugv_width, 0.5 * (top - bottom));
-  return BoxClearanceBound(world_.field, X_WB, half, needed, kUgvFinestCell, 0.0);
+  const double bound =
+      BoxClearanceBound(world_.field, X_WB, half, needed + options_.margin, kUgvFinestCell, 0.0);
+  if (bound >= needed + options_.margin) return bound - options_.margin;
+  const double cap = needed + kUgvExactReach;
+  const double reach = half.head<2>().norm() + cap + 0.1;
+  const maps::Box region{X_WB.translation() - Eigen::Vector3d(reach, reach, half.z() + cap + 0.1),
+                         X_WB.translation() + Eigen::Vector3d(reach, reach, half.z() + cap + 0.1)};
+  const VoxelIndex voxels(world_.obstacles, region);
+  return voxels.UprightBoxClearance(
+      X_WB.translation(), options_.ugv_yaw, 2.0 * half, cap, p_WG.z());
 }
 
 double FeasibilityChecker::UavClearance(const Eigen::Vector3d& p_WA) const {
@@ -194,7 +210,7 @@ StateCheck FeasibilityChecker::CheckState(const Eigen::Vector2d& ugv_xy,
     return check;
   }
   check.clearance.ugv = UgvClearance(check.p_WG);
-  if (check.clearance.ugv < options_.ugv_clearance + options_.margin) {
+  if (check.clearance.ugv < options_.ugv_clearance) {
     check.status = StateStatus::kUgvTooClose;
     return check;
   }
@@ -230,7 +246,7 @@ bool FeasibilityChecker::CheckMotion(const StateCheck& from,
       std::clamp(static_cast<int>(std::ceil(max_length / options_.tether_sample_spacing)) + 1,
                  kMinTetherPoints,
                  kMaxTetherPoints);
-  const double ugv_required = options_.ugv_clearance + options_.margin;
+  const double ugv_required = options_.ugv_clearance;
   const double uav_required = options_.uav_clearance + options_.margin;
   const double tether_required = options_.tether_clearance + options_.margin;
 

@@ -376,8 +376,8 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
     const Eigen::Vector3d centre =
         start_check.p_WG + Eigen::Vector3d(0, 0, options.ugv_ground_gap + 0.5 * height);
     const VoxelIndex voxels(world.obstacles, maps::Box{centre, centre}.Inflated(2.0));
-    const double exact =
-        voxels.UprightBoxClearance(centre, options.ugv_yaw, {size.x(), size.y(), height}, 2.0);
+    const double exact = voxels.UprightBoxClearance(
+        centre, options.ugv_yaw, {size.x(), size.y(), height}, 2.0, start_check.p_WG.z());
     const std::string where = " at heading " + Format(options.ugv_yaw) + " rad";
     return Refuse(PlanStatus::kStartInCollision,
                   exact < options.ugv_clearance

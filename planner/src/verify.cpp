@@ -155,7 +155,8 @@ VerifyReport VerifyPath(const std::vector<VerifyWaypoint>& waypoints,
       report.minimum.uav = std::min(report.minimum.uav, d_uav);
       uav.Add(d_uav < options.uav_clearance, position, d_uav, s.p_WA, report.violations);
     }
-    // UGV body box.
+    // UGV body box, against the voxels above the ground it stands on (the field's bound, which
+    // counts every voxel, only ever says it is farther).
     if (options.check_ugv) {
       const double height = options.ugv_body_size.z() - options.ugv_ground_gap;
       Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
@@ -167,7 +168,8 @@ VerifyReport VerifyPath(const std::vector<VerifyWaypoint>& waypoints,
           field != nullptr && field->bounds().Contains(X_WB.translation()) &&
           BoxClearanceBound(*field, X_WB, 0.5 * size, cap, kBoxFinestCell, slack) >= cap;
       const double d_ugv =
-          far ? cap : voxels->UprightBoxClearance(X_WB.translation(), s.yaw_WG, size, cap);
+          far ? cap
+              : voxels->UprightBoxClearance(X_WB.translation(), s.yaw_WG, size, cap, s.p_WG.z());
       report.minimum.ugv = std::min(report.minimum.ugv, d_ugv);
       ugv.Add(d_ugv < options.ugv_clearance, position, d_ugv, s.p_WG, report.violations);
     }

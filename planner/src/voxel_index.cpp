@@ -82,7 +82,8 @@ VoxelIndex::VoxelIndex(const maps::OccupancyMap& map, const maps::Box& region, d
 double VoxelIndex::UprightBoxClearance(const Eigen::Vector3d& centre,
                                        double yaw,
                                        const Eigen::Vector3d& size,
-                                       double cap) const {
+                                       double cap,
+                                       double floor_z) const {
   const Eigen::Vector2d c = centre.head<2>();
   const Eigen::Vector2d u(std::cos(yaw), std::sin(yaw));
   const Eigen::Vector2d v(-u.y(), u.x());
@@ -107,6 +108,7 @@ double VoxelIndex::UprightBoxClearance(const Eigen::Vector3d& centre,
   for (int j = j0; j <= j1; ++j) {
     for (int i = i0; i <= i1; ++i) {
       for (const Cube& cube : buckets_[static_cast<std::size_t>(j) * nx_ + i]) {
+        if (cube.hi.z() <= floor_z + kFloorTolerance) continue;
         const double dz = std::max({0.0, cube.lo.z() - z1, z0 - cube.hi.z()});
         if (dz * dz >= best) continue;
         // The (x, y) boxes first, then the exact shapes.

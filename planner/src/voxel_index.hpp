@@ -1,6 +1,7 @@
 // VoxelIndex: the occupied voxel cubes of a region in (x, y) buckets, for exact body distances.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -23,11 +24,17 @@ class VoxelIndex {
 
   /// Distance [m] from the box of edge lengths `size` centred at `centre` with heading `yaw`
   /// about z (its faces upright) to the nearest collected voxel, 0 when they overlap; `cap`
-  /// when nothing is nearer than `cap` [m]. Voxels outside the region are not seen.
+  /// when nothing is nearer than `cap` [m]. Voxels outside the region are not seen, nor those
+  /// whose top is at or below `floor_z` (within kFloorTolerance): for the UGV body, the floor it
+  /// stands on and the layers under it are no obstacle.
   double UprightBoxClearance(const Eigen::Vector3d& centre,
                              double yaw,
                              const Eigen::Vector3d& size,
-                             double cap) const;
+                             double cap,
+                             double floor_z = -std::numeric_limits<double>::infinity()) const;
+
+  /// A voxel top this little above the floor still counts as at the floor [m].
+  static constexpr double kFloorTolerance = 1e-3;
 
   std::size_t voxel_count() const { return count_; }
 

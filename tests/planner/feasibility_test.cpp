@@ -1,4 +1,5 @@
-// FeasibilityChecker: the UGV body box against obstacles beside and above it, at its heading.
+// FeasibilityChecker: the UGV body box against obstacles beside and above it (not under its
+// floor), at its heading.
 #include "marsupial/planner/feasibility.hpp"
 
 #include <cmath>
@@ -10,6 +11,7 @@
 
 #include "marsupial/maps/occupancy_map.hpp"
 #include "marsupial/maps/world.hpp"
+#include "marsupial/planner/verify.hpp"
 
 namespace marsupial::planner {
 namespace {
@@ -66,6 +68,61 @@ TEST(FeasibilityChecker, UgvBodyBoxDependsOnTheHeading) {
   EXPECT_LT(across.UgvClearance(p_WG, 0.35), 0.35);
   // Closer, the long side breaks the clearance too and the state is refused.
   EXPECT_EQ(along.CheckState({1.5, 0.4}, {1.5, 0.0, 2.0}).status, StateStatus::kUgvTooClose);
+}
+
+// A floor z in [-0.05, 0] over a lower layer of its own slab z in [-0.15, -0.1] (0.1 m below
+// the ground, left in the obstacles as the provided maps leave theirs), and, when `raised`, one
+// block z in [0.15, 0.2] (0.2 m above the ground) whose face is 0.2 m from the front of a
+// body at the origin.
+maps::World FloorOverLowerLayer(bool raised) {
+  std::vector<Eigen::Vector3d> floor;
+  std::vector<Eigen::Vector3d> obstacles;
+  for (double x = -1.975; x < 2.0; x += 0.05) {
+    for (double y = -1.975; y < 2.0; y += 0.05) {
+      floor.emplace_back(x, y, -0.025);
+      obstacles.emplace_back(x, y, -0.125);
+    }
+  }
+  if (raised) {
+    for (double y = -0.075; y < 0.1; y += 0.05) obstacles.emplace_back(0.625, y, 0.175);
+  }
+  std::vector<Eigen::Vector3d> occupied = floor;
+  occupied.insert(occupied.end(), obstacles.begin(), obstacles.end());
+  const maps::Box workspace{Eigen::Vector3d(-2, -2, 0), Eigen::Vector3d(2, 2, 3)};
+  return maps::MakeWorld(maps::OccupancyMap::FromVoxels(0.05, occupied),
+                         maps::OccupancyMap::FromVoxels(0.05, obstacles),
+                         maps::OccupancyMap::FromVoxels(0.05, floor),
+                         workspace);
+}
+
+// The planner's state check and the exact verification apply one rule: the body's clearance
+// counts the voxels whose top is above the ground it stands on.
+TEST(FeasibilityChecker, UgvBodyIgnoresTheLayersUnderItsFloorButNotWhatRisesAboveIt) {
+  const Eigen::Vector3d p_WG(0.0, 0.0, 0.0);
+  const Eigen::Vector3d p_WA(0.0, 0.0, 2.0);
+  const std::vector<VerifyWaypoint> waypoint = {{p_WG, 0.0, p_WA, 1.0}};
+  VerifyOptions verify;
+  verify.uav_clearance = 0.0;
+  verify.tether_clearance = 0.0;
+
+  const maps::World below = FloorOverLowerLayer(false);
+  ASSERT_EQ(below.ground.HeightAt(0.0, 0.0), std::optional<double>(0.0));
+  const FeasibilityChecker on_floor(below, Options(0.0));
+  // The lower layer is 0.2 m under the body's bottom: no obstacle to the UGV above it.
+  EXPECT_GE(on_floor.UgvClearance(p_WG), 0.3);
+  EXPECT_EQ(on_floor.CheckState(p_WG.head<2>(), p_WA).status, StateStatus::kValid);
+  const VerifyReport clear = VerifyPath(waypoint, below.obstacles, verify, &below.field);
+  EXPECT_TRUE(clear.ok());
+  EXPECT_GE(clear.minimum.ugv, 0.3);
+
+  const maps::World raised = FloorOverLowerLayer(true);
+  const FeasibilityChecker beside(raised, Options(0.0));
+  EXPECT_NEAR(beside.UgvClearance(p_WG, 0.3), 0.2, 1e-6);
+  EXPECT_EQ(beside.CheckState(p_WG.head<2>(), p_WA).status, StateStatus::kUgvTooClose);
+  const VerifyReport close = VerifyPath(waypoint, raised.obstacles, verify, &raised.field);
+  ASSERT_EQ(close.violations.size(), 1u);
+  EXPECT_EQ(close.violations[0].kind, ViolationKind::kUgvClearance);
+  EXPECT_NEAR(close.minimum.ugv, 0.2, 1e-6);
 }
 
 // The length search steps along each catenary by its clearance excess; against points 1 cm apart

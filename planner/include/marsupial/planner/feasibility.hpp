@@ -49,7 +49,8 @@ struct FeasibilityOptions {
   double ugv_clearance = 0.3;     ///< [m].
   double uav_clearance = 0.4;     ///< [m].
   double tether_clearance = 0.2;  ///< [m].
-  /// Added to each clearance while planning, for the distance field's interpolation [m], >= 0.
+  /// Added to each clearance checked on the distance field while planning, for its
+  /// interpolation [m], >= 0 (the UGV body's exact check needs none).
   double margin = 0.03;
   double min_slack_ratio = 1.005;    ///< Tether length >= ratio x straight distance.
   double max_tether_length = 18.95;  ///< [m].
@@ -86,10 +87,12 @@ class FeasibilityChecker {
   /// Ground height under the UGV at (x, y) [m]; `near_z` picks the level nearest below it.
   std::optional<double> GroundHeight(const Eigen::Vector2d& xy,
                                      std::optional<double> near_z = std::nullopt) const;
-  /// UGV body clearance from the field [m]: a lower bound of the distance from the body box (at
-  /// ugv_yaw, from ugv_ground_gap to ugv_height above the ground) to the obstacles, refined to
-  /// about 4 cm cells; at least `needed` when the body keeps it, else a value below it. The
-  /// first form takes the required clearance plus the margin.
+  /// UGV body clearance [m]: the distance from the body box (at ugv_yaw, from ugv_ground_gap to
+  /// ugv_height above the ground at p_WG) to the obstacle voxels whose top is above that ground
+  /// (the floor the UGV stands on and the layers under it are no obstacle). The field's bound,
+  /// refined to about 4 cm cells, less the margin where it reaches `needed` plus the margin,
+  /// else the exact distance to those voxels (which needs no margin); at least `needed` when the
+  /// body keeps it, else a value below it. The first form takes the required clearance.
   double UgvClearance(const Eigen::Vector3d& p_WG) const;
   double UgvClearance(const Eigen::Vector3d& p_WG, double needed) const;
   /// UAV clearance from the field [m].

@@ -66,7 +66,9 @@ struct VerifyReport {
 
 /// Checks every waypoint and states interpolated every options.step (positions and tether length
 /// linearly), each with its catenary, against the exact occupied voxel cubes of `obstacles`
-/// (the UGV body as its upright box at the waypoint's heading), and every tether length against
+/// (the UGV body as its upright box at the waypoint's heading, against the voxels whose top is
+/// above its pose point's height: the floor it stands on and the layers under it are no
+/// obstacle, as in FeasibilityChecker::UgvClearance), and every tether length against
 /// the straight outlet-to-UAV distance. Clearances are searched up to 0.8 m. A distance field of
 /// the same obstacles, when given, only saves time: its exact node distances bound the true ones,
 /// so states it proves farther than the smallest clearance so far are not searched; the report is
