@@ -254,7 +254,7 @@ bool FeasibilityChecker::CheckMotion(const StateCheck& from,
       TetherPoints(from.p_WO, from.p_WA, from_length, from.p_WG.z(), count);
   double z = from.p_WG.z();
   // Clearances change no faster than the body moves: a state within the last checked state's
-  // excess clearance of it needs no new check.
+  // excess clearance of it (the UGV's on the same floor height) needs no new check.
   Eigen::Vector3d ugv_checked = from.p_WG;
   double ugv_excess = from.clearance.ugv - ugv_required;
   Eigen::Vector3d uav_checked = from.p_WA;
@@ -271,7 +271,8 @@ bool FeasibilityChecker::CheckMotion(const StateCheck& from,
       const std::optional<double> ground = GroundHeight(xy, z);
       if (!ground) return false;
       p_WG = Eigen::Vector3d(xy.x(), xy.y(), *ground);
-      if ((p_WG - ugv_checked).norm() > ugv_excess) {
+      // The body's obstacles are the voxels above its floor: a new floor height changes them.
+      if ((p_WG - ugv_checked).norm() > ugv_excess || p_WG.z() != ugv_checked.z()) {
         const double clearance = UgvClearance(p_WG, ugv_required);
         if (clearance < ugv_required) return false;
         ugv_checked = p_WG;
