@@ -18,7 +18,8 @@
 namespace marsupial::sim {
 namespace {
 
-// Elements within this of an obstacle get a (speculative) contact [m].
+// Elements within this of an obstacle, plus twice what the fastest element moves in the step,
+// get a (speculative) contact [m].
 constexpr double kContactMargin = 0.02;
 constexpr double kMaxSpeed = 200.0;  // [m/s] faster is divergence.
 // The chain's length drifts back to the winch's with this time constant [s], at most this fast
@@ -173,10 +174,12 @@ void ExactTether::SubStep(double h, double target, double fraction) {
   if (fraction >= 1.0) winch_start_ = winch_length_;
   chain_contacts_.clear();
   if (contacts_ != nullptr && (contacts_->plane_z() || contacts_->has_map())) {
+    double speed = 0.0;
+    for (int i = 0; i < chain_->size(); ++i) speed = std::max(speed, chain_->velocity(i).norm());
     FindChainContacts(*chain_,
                       *contacts_,
                       model_->tether.radius,
-                      kContactMargin,
+                      kContactMargin + 2.0 * speed * h,
                       &caches_,
                       &boxes_,
                       &chain_contacts_);
