@@ -3,6 +3,7 @@
 #include "marsupial/sim/simulation.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <sstream>
 #include <string>
 
@@ -177,31 +178,42 @@ TEST(Simulation, LiveCommandSendsTheUavToItsPointBeforeTheMissionGoesOn) {
 }
 #pragma GCC diagnostic pop
 
+// A UAV airborne at kHoldPoint on a 10 m tether, holding that point for 3 s (never "reached").
+const Eigen::Vector3d kHoldPoint(6.0, 0.0, 7.25);
+
+SimConfig HoldingSim(TetherBackend backend, double step_s) {
+  SimConfig sim;
+  sim.backend = backend;
+  sim.step_s = step_s;
+  sim.uav_tolerance = 1e-9;
+  sim.waypoint_timeout_s = 1e9;
+  sim.max_sim_time_s = 3.0;
+  return sim;
+}
+
+std::unique_ptr<Simulation> HoldingRun(const Model& model) {
+  Mission mission;
+  mission.waypoints.push_back(
+      {.p_WG = {0, 0, 0}, .yaw_WG = 0.0, .p_WA = kHoldPoint, .tether_length = 10.0});
+  SimulationOptions options;
+  options.uav_start = kHoldPoint;
+  options.deployed_length = 10.0;
+  return std::make_unique<Simulation>(model, mission, std::move(options));
+}
+
 // An airborne start: the tether hangs at rest in its catenary and the UAV starts holding its
 // pull (tilted, its controller knowing the pull), so the UAV stays where it starts; a start shape
 // of the wrong size is refused.
 class AirborneStart : public ::testing::TestWithParam<TetherBackend> {};
 
 TEST_P(AirborneStart, UavHoldsItsPointFromTheFirstStep) {
-  SimConfig sim;
-  sim.backend = GetParam();
-  sim.uav_tolerance = 1e-9;
-  sim.waypoint_timeout_s = 1e9;
-  sim.max_sim_time_s = 3.0;
-  const Model model = MakeModel(RobotConfig{}, TetherConfig{}, sim);
-  const Eigen::Vector3d p_WA(6.0, 0.0, 7.25);
-  Mission mission;
-  mission.waypoints.push_back(
-      {.p_WG = {0, 0, 0}, .yaw_WG = 0.0, .p_WA = p_WA, .tether_length = 10.0});
-  SimulationOptions options;
-  options.uav_start = p_WA;
-  options.deployed_length = 10.0;
-  Simulation run(model, mission, std::move(options));
+  const Model model = MakeModel(RobotConfig{}, TetherConfig{}, HoldingSim(GetParam(), 0.001));
+  const auto run = HoldingRun(model);
   double drift = 0.0;
-  while (run.Step() == SimStatus::kRunning) {
-    drift = std::max(drift, (run.uav().p_WA - p_WA).norm());
+  while (run->Step() == SimStatus::kRunning) {
+    drift = std::max(drift, (run->uav().p_WA - kHoldPoint).norm());
   }
-  EXPECT_EQ(run.status(), SimStatus::kTimedOut) << run.summary().message;
+  EXPECT_EQ(run->status(), SimStatus::kTimedOut) << run->summary().message;
   // Measured 0.9 mm (6.8 mm for a level UAV whose controller learns the pull).
   EXPECT_LT(drift, 0.002);
 }
@@ -221,28 +233,17 @@ TEST_P(AirborneStart, StartShapeOfTheWrongSizeIsRefused) {
 }
 
 TEST(Simulation, ExactBackendSubStepsAStepLongerThanItsLimit) {
-  SimConfig sim;
-  sim.backend = TetherBackend::kExact;
-  sim.step_s = 0.02;  // Twice the chain's longest step.
-  sim.uav_tolerance = 1e-9;
-  sim.waypoint_timeout_s = 1e9;
-  sim.max_sim_time_s = 3.0;
-  const Model model = MakeModel(RobotConfig{}, TetherConfig{}, sim);
-  const Eigen::Vector3d p_WA(6.0, 0.0, 7.25);
-  Mission mission;
-  mission.waypoints.push_back(
-      {.p_WG = {0, 0, 0}, .yaw_WG = 0.0, .p_WA = p_WA, .tether_length = 10.0});
-  SimulationOptions options;
-  options.uav_start = p_WA;
-  options.deployed_length = 10.0;
-  Simulation run(model, mission, std::move(options));
-  while (run.Step() == SimStatus::kRunning) {
+  // Twice the chain's longest step.
+  const Model model =
+      MakeModel(RobotConfig{}, TetherConfig{}, HoldingSim(TetherBackend::kExact, 0.02));
+  const auto run = HoldingRun(model);
+  while (run->Step() == SimStatus::kRunning) {
   }
-  const SimSummary summary = run.summary();
+  const SimSummary summary = run->summary();
   EXPECT_EQ(summary.status, SimStatus::kTimedOut) << summary.message;
   EXPECT_DOUBLE_EQ(summary.step_s, 0.02);
   EXPECT_LE(summary.tether_step_min_s, ExactChainParams{}.max_step_s);
-  EXPECT_LT((run.uav().p_WA - p_WA).norm(), 0.01);
+  EXPECT_LT((run->uav().p_WA - kHoldPoint).norm(), 0.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends,
