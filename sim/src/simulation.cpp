@@ -127,6 +127,14 @@ struct Simulation::Impl {
   SimulationOptions options;
   double dt = 0.001;
   long long robot_every = 1;
+  // Owns the ODE world (and so its bodies and joints), also when the constructor throws;
+  // declared before the tether, which goes first.
+  struct OdeWorld {
+    dWorldID id = nullptr;
+    ~OdeWorld() {
+      if (id) dWorldDestroy(id);
+    }
+  } ode;
   dWorldID world = nullptr;
   dBodyID ugv_body = nullptr;
   dBodyID uav_body = nullptr;
@@ -185,7 +193,8 @@ Simulation::Impl::Impl(const Model& m, const Mission& mission_in, SimulationOpti
   InitOdeOnce();
   // QuickStep reorders constraints with ODE's global random generator: seed it per run.
   dRandSetSeed(0);
-  world = dWorldCreate();
+  ode.id = dWorldCreate();
+  world = ode.id;
   dWorldSetGravity(world, 0.0, 0.0, -kGravity);
   dWorldSetAutoDisableFlag(world, 0);
 
@@ -324,8 +333,8 @@ Simulation::Impl::Impl(const Model& m, const Mission& mission_in, SimulationOpti
 }
 
 Simulation::Impl::~Impl() {
+  // The tether's ODE objects go before the world that holds them.
   tether.reset();
-  if (world) dWorldDestroy(world);
 }
 
 void Simulation::Impl::Emit(const std::string& event,
