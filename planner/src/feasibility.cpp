@@ -59,6 +59,19 @@ bool PointsKeep(const maps::DistanceField& field,
   return true;
 }
 
+// The catenary of a tether of `length` [m] from the outlet to the UAV (lengths clamped above 0).
+catenary::Catenary TetherShape(const Eigen::Vector3d& p_WO,
+                               const Eigen::Vector3d& p_WA,
+                               double length,
+                               double weight_per_length,
+                               std::optional<double> ground_z) {
+  return catenary::SolveCatenary({.p_WO = p_WO,
+                                  .p_WA = p_WA,
+                                  .length = std::max(length, 1e-6),
+                                  .weight_per_length = weight_per_length,
+                                  .ground_z = ground_z});
+}
+
 }  // namespace
 
 const char* ToString(StateStatus status) {
@@ -151,11 +164,7 @@ std::vector<Eigen::Vector3d> FeasibilityChecker::TetherPoints(const Eigen::Vecto
     count = std::clamp(count, kMinTetherPoints, kMaxTetherPoints);
   }
   const catenary::Catenary shape =
-      catenary::SolveCatenary({.p_WO = p_WO,
-                               .p_WA = p_WA,
-                               .length = std::max(length, 1e-6),
-                               .weight_per_length = options_.weight_per_length,
-                               .ground_z = ground_z});
+      TetherShape(p_WO, p_WA, length, options_.weight_per_length, ground_z);
   return catenary::SamplePoints(shape, count);
 }
 
@@ -175,11 +184,7 @@ std::optional<double> FeasibilityChecker::ShortestTether(const Eigen::Vector3d& 
   const TetherSearchResult result = FindShortestTether(
       [&](double length) {
         const catenary::Catenary shape =
-            catenary::SolveCatenary({.p_WO = p_WO,
-                                     .p_WA = p_WA,
-                                     .length = std::max(length, 1e-6),
-                                     .weight_per_length = options_.weight_per_length,
-                                     .ground_z = ground_z});
+            TetherShape(p_WO, p_WA, length, options_.weight_per_length, ground_z);
         return TracedTetherMargin(world_.field, shape, options_.tether_sample_spacing, required);
       },
       options_.min_slack_ratio * distance,
