@@ -14,7 +14,7 @@
 
 namespace {
 
-using marsupial::maps::Box;
+using marsupial::Box;
 using marsupial::maps::DistanceField;
 using marsupial::maps::OccupancyMap;
 

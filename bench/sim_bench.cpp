@@ -23,6 +23,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "marsupial/eval/csv_recorder.hpp"
 #include "marsupial/mission/input_error.hpp"
 #include "marsupial/sim/exact_chain.hpp"
 #include "marsupial/sim/model.hpp"
@@ -96,7 +97,7 @@ class MeasuringRecorder final : public marsupial::sim::Recorder {
 
  private:
   std::ostringstream uav_, ugv_, events_, tether_;
-  marsupial::sim::CsvRecorder csv_;
+  marsupial::eval::CsvRecorder csv_;
   double arc_;
   double radius_;
   std::vector<Vector3d> points_;

@@ -11,11 +11,10 @@ marsupial_module(cli
     src/map_command.cpp
     src/plan_command.cpp
     src/run_command.cpp
-    src/run_files.cpp
     src/simulate_command.cpp
     src/verify_command.cpp
   PUBLIC_DEPS CLI11::CLI11 marsupial::mission marsupial::catenary marsupial::maps marsupial::sim
-    marsupial::planner marsupial::eval
+    marsupial::planner marsupial::eval marsupial::pipeline
   PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(marsupial src/main.cpp)

@@ -18,19 +18,37 @@ add_custom_command(
   COMMENT "Bundling the report front end (report/) with esbuild"
   VERBATIM)
 
+# The source revision, regenerated at every build and rewritten only when it changes.
+set(build_revision ${CMAKE_CURRENT_BINARY_DIR}/build_revision.cpp)
+add_custom_target(marsupial_build_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${build_revision}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/build_revision.cmake
+  BYPRODUCTS ${build_revision}
+  COMMENT "Reading the source revision"
+  VERBATIM)
 marsupial_module(eval
   SOURCES
+    src/build_info.cpp
+    src/csv_recorder.cpp
     src/csv_table.cpp
     src/evaluate.cpp
     src/metrics.cpp
+    src/json_fields.cpp
     src/metrics_json.cpp
     src/paper_tables.cpp
+    src/plan_file.cpp
     src/report.cpp
     src/report_data.cpp
     src/run_folder.cpp
     src/statistics.cpp
+    src/summary_file.cpp
     src/tether_shape.cpp
     ${report_assets}
-  PUBLIC_DEPS marsupial::mission marsupial::catenary marsupial::maps Eigen3::Eigen
+    ${build_revision}
+  PUBLIC_DEPS marsupial::mission marsupial::catenary marsupial::maps marsupial::planner
+    marsupial::sim Eigen3::Eigen
   PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
 target_include_directories(marsupial_eval PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+add_dependencies(marsupial_eval marsupial_build_revision)
+target_compile_definitions(marsupial_eval PRIVATE MARSUPIAL_VERSION="${PROJECT_VERSION}"
+                                                  MARSUPIAL_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

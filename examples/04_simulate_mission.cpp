@@ -4,6 +4,7 @@
 #include <sstream>
 #include <string>
 
+#include "marsupial/eval/csv_recorder.hpp"
 #include "marsupial/sim/model.hpp"
 #include "marsupial/sim/recorder.hpp"
 #include "marsupial/sim/simulation.hpp"
@@ -23,7 +24,7 @@ int main() {
       sim::MakeModel(marsupial::RobotConfig{}, marsupial::TetherConfig{}, config);
 
   std::ostringstream uav, ugv, events, tether;
-  sim::CsvRecorder recorder(uav, ugv, events, tether);
+  marsupial::eval::CsvRecorder recorder(uav, ugv, events, tether);
   const sim::SimSummary summary = sim::Simulate(model, mission, {}, &recorder);
 
   std::printf("events.csv:\n%s\n", events.str().c_str());

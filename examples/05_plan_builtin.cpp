@@ -12,7 +12,7 @@ int main() {
   const maps::World world = maps::LoadWorld(builtin.map_path, builtin.workspace);
 
   Scenario scenario;
-  scenario.workspace = {builtin.workspace.min, builtin.workspace.max};
+  scenario.workspace = builtin.workspace;
   scenario.start.p_WG_xy = builtin.ugv_start.head<2>();
   scenario.start.yaw_WG = builtin.ugv_start_yaw;
   scenario.goal.p_WA = builtin.uav_goal;

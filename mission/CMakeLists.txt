@@ -3,7 +3,7 @@ find_package(yaml-cpp REQUIRED)
 marsupial_module(mission
   SOURCES
     src/atomic_file.cpp
-    src/box3.cpp
+    src/box.cpp
     src/field_check.cpp
     src/goal_config.cpp
     src/input_error.cpp

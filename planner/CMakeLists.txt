@@ -12,7 +12,6 @@ marsupial_module(planner
     src/tether_search.cpp
     src/trajectory_optimizer.cpp
     src/verify.cpp
-    src/voxel_index.cpp
   PUBLIC_DEPS marsupial::maps marsupial::catenary marsupial::mission
   PRIVATE_DEPS ${OMPL_LIBRARIES} Ceres::ceres)
 target_include_directories(marsupial_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -13,7 +13,6 @@ marsupial_module(sim
     src/live_command.cpp
     src/model.cpp
     src/ode_tether.cpp
-    src/recorder.cpp
     src/simulation.cpp
     src/tether_physics.cpp
   PUBLIC_DEPS Eigen3::Eigen marsupial::catenary marsupial::mission marsupial::maps

@@ -13,6 +13,7 @@
 #include "marsupial/eval/metrics_json.hpp"
 #include "marsupial/eval/paper_tables.hpp"
 #include "marsupial/mission/input_error.hpp"
+#include "marsupial/pipeline/evaluate_run.hpp"
 
 namespace marsupial::cli {
 namespace {
@@ -40,7 +41,7 @@ ExitCode RunEvaluate(const EvaluateFlags& flags) {
     paper = eval::FindPaperRow(flags.paper);
     if (!paper) throw InputError("--paper", flags.paper, "must be one of " + eval::PaperRowNames());
   }
-  const eval::Evaluation e = eval::EvaluateRunFolder(flags.folder);
+  const eval::Evaluation e = pipeline::EvaluateRunFolder(flags.folder);
   if (format == OutputFormat::kJson) {
     nlohmann::json out = nlohmann::json::parse(eval::FormatMetricsJson(e.metrics, e.outcome));
     if (paper) {

@@ -46,11 +46,9 @@ nlohmann::json Json(const Eigen::Vector3d& p) {
   return nlohmann::json::array({p.x(), p.y(), p.z()});
 }
 
-nlohmann::json Json(const maps::Box& box) {
-  return {{"min", Json(box.min)}, {"max", Json(box.max)}};
-}
+nlohmann::json Json(const Box& box) { return {{"min", Json(box.min)}, {"max", Json(box.max)}}; }
 
-std::string Text(const maps::Box& box) {
+std::string Text(const Box& box) {
   return fmt::format("x {:.6g}..{:.6g}, y {:.6g}..{:.6g}, z {:.6g}..{:.6g} m",
                      box.min.x(),
                      box.max.x(),
@@ -109,7 +107,7 @@ std::vector<Eigen::Vector3d> ReadPoints(const std::string& path) {
   return points;
 }
 
-maps::Box ParseWorkspace(const std::string& text) {
+Box ParseWorkspace(const std::string& text) {
   std::vector<double> values;
   std::string::size_type begin = 0;
   const std::string rule = "must be six finite numbers XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX";
@@ -124,7 +122,7 @@ maps::Box ParseWorkspace(const std::string& text) {
     begin = comma + 1;
   }
   if (values.size() != 6) throw InputError("--workspace", text, rule);
-  const maps::Box box{{values[0], values[1], values[2]}, {values[3], values[4], values[5]}};
+  const Box box{{values[0], values[1], values[2]}, {values[3], values[4], values[5]}};
   if (box.IsEmpty()) throw InputError("--workspace", text, "min must not exceed max on any axis");
   return box;
 }
@@ -146,7 +144,7 @@ void RunDistance(const MapDistanceFlags& flags) {
       "--format", flags.format, {OutputFormat::kText, OutputFormat::kJson, OutputFormat::kCsv});
   maps::MapOptions options;
   if (flags.unknown == "occupied") {
-    options.unknown = maps::UnknownSpace::kOccupied;
+    options.unknown = UnknownSpace::kOccupied;
   } else if (flags.unknown != "free") {
     throw InputError("--unknown", flags.unknown, "must be free or occupied");
   }
@@ -158,7 +156,7 @@ void RunDistance(const MapDistanceFlags& flags) {
   std::vector<Eigen::Vector3d> points;
   for (const std::string& at : flags.at) points.push_back(ParseVector3("--at", at));
   if (!flags.points.empty()) points = ReadPoints(flags.points);
-  maps::Box box = maps::Box::Empty();
+  Box box = Box::Empty();
   if (flags.workspace.empty()) {
     for (const Eigen::Vector3d& p : points) box = box.Including(p);
     box = box.Inflated(margin);

@@ -14,6 +14,8 @@
 
 #include "marsupial/cli/command.hpp"
 #include "marsupial/cli/commands.hpp"
+#include "marsupial/eval/build_info.hpp"
+#include "marsupial/eval/plan_file.hpp"
 #include "marsupial/maps/builtin_worlds.hpp"
 #include "marsupial/maps/world.hpp"
 #include "marsupial/mission/atomic_file.hpp"
@@ -21,9 +23,9 @@
 #include "marsupial/mission/mission_io.hpp"
 #include "marsupial/mission/reference_queries.hpp"
 #include "marsupial/mission/scenario_io.hpp"
+#include "marsupial/pipeline/builtin_scenario.hpp"
+#include "marsupial/pipeline/load_world.hpp"
 #include "marsupial/planner/plan.hpp"
-
-#include "run_files.hpp"
 
 namespace marsupial::cli {
 namespace {
@@ -35,39 +37,6 @@ constexpr double kMinTurning = 0.2;
 
 double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
-}
-
-maps::Box ToBox(const Box3& box) { return {box.min, box.max}; }
-
-// The scenario's world: a built-in scene, a map file with its companions, or flat ground.
-maps::World LoadScenarioWorld(const Scenario& scenario) {
-  maps::WorldOptions options;
-  options.map.unknown = scenario.map.unknown_space == UnknownSpace::kOccupied
-                            ? maps::UnknownSpace::kOccupied
-                            : maps::UnknownSpace::kFree;
-  const maps::Box workspace = ToBox(scenario.workspace);
-  if (scenario.map.path.empty()) return maps::MakeFlatWorld(workspace, 0.05, options);
-  std::filesystem::path path = scenario.map.path;
-  if (scenario.map.IsBuiltin()) {
-    path =
-        maps::MakeBuiltinWorld(scenario.map.BuiltinName(), maps::DefaultBuiltinWorldDir()).map_path;
-  }
-  if (scenario.map.obstacles_path.empty() && scenario.map.traversability_path.empty()) {
-    return maps::LoadWorld(path, workspace, options);
-  }
-  std::optional<maps::OccupancyMap> obstacles;
-  std::optional<maps::OccupancyMap> traversability;
-  if (!scenario.map.obstacles_path.empty()) {
-    obstacles = maps::OccupancyMap::Load(scenario.map.obstacles_path, options.map);
-  }
-  if (!scenario.map.traversability_path.empty()) {
-    traversability = maps::OccupancyMap::Load(scenario.map.traversability_path, options.map);
-  }
-  return maps::MakeWorld(maps::OccupancyMap::Load(path, options.map),
-                         std::move(obstacles),
-                         std::move(traversability),
-                         workspace,
-                         options);
 }
 
 struct PlanFlags {
@@ -98,17 +67,19 @@ ExitCode RunPlan(const PlanFlags& flags) {
   scenario.Validate();
 
   const auto t_world = Clock::now();
-  const maps::World world = LoadScenarioWorld(scenario);
+  const maps::World world = pipeline::LoadWorld(scenario);
   const double world_build_s = Seconds(t_world);
-  const planner::PlanResult result = planner::Plan(scenario, world);
+  const planner::PlanResult result =
+      planner::Plan(scenario, world, {.should_stop = [] { return StopRequested(); }});
 
   const std::filesystem::path dir = flags.output;
   std::filesystem::create_directories(dir);
-  if (result.status == planner::PlanStatus::kSolved)
-    SaveMission(dir / "plan.yaml", ToMission(result));
-  WriteFileAtomically(dir / "plan.json", PlanJson(scenario, result, world_build_s).dump(2) + "\n");
+  eval::WritePlanFiles(dir, scenario, result, world_build_s);
 
   std::cout << planner::ToString(result.status) << ": " << result.reason << "\n";
+  if (result.status == planner::PlanStatus::kInterrupted) {
+    return StopRequested() ? StopExitCode() : ExitCode::kInterrupted;
+  }
   if (result.status == planner::PlanStatus::kSolved) {
     const planner::PathFigures& out = result.optimized_kept ? result.after : result.before;
     std::cout << fmt::format(
@@ -183,17 +154,11 @@ ExitCode RunCampaign(const CampaignFlags& flags) {
   }
   for (const std::string& name : maps::BuiltinWorldNames()) {
     if (!flags.only.empty() && flags.only != name) continue;
-    const maps::BuiltinWorld world = maps::MakeBuiltinWorld(name, maps::DefaultBuiltinWorldDir());
     MapQueries m;
     m.name = name;
-    m.base.map.path = "builtin:" + name;
-    m.base.workspace = {world.workspace.min, world.workspace.max};
+    m.base = pipeline::BuiltinScenario(name);
     m.base.planner.time_limit_s = time_limit;
-    Scenario s = m.base;
-    s.start.p_WG_xy = world.ugv_start.head<2>();
-    s.start.yaw_WG = world.ugv_start_yaw;
-    s.goal.p_WA = world.uav_goal;
-    m.queries.emplace_back("builtin start -> goal", s);
+    m.queries.emplace_back("builtin start -> goal", m.base);
     maps_to_run.push_back(std::move(m));
   }
 
@@ -217,7 +182,7 @@ ExitCode RunCampaign(const CampaignFlags& flags) {
   for (MapQueries& m : maps_to_run) {
     m.base.Validate();
     const auto t_world = Clock::now();
-    const maps::World world = LoadScenarioWorld(m.base);
+    const maps::World world = pipeline::LoadWorld(m.base);
     const double world_s = Seconds(t_world);
     std::vector<double> first;
     std::vector<double> total;
@@ -233,8 +198,11 @@ ExitCode RunCampaign(const CampaignFlags& flags) {
     std::vector<std::string> refusals;
     for (auto& [query, scenario] : m.queries) {
       if (StopRequested()) break;
-      const planner::PlanResult r = planner::Plan(scenario, world);
-      nlohmann::json row = PlanJson(scenario, r, world_s);
+      const planner::PlanResult r =
+          planner::Plan(scenario, world, {.should_stop = [] { return StopRequested(); }});
+      if (r.status == planner::PlanStatus::kInterrupted) break;
+      nlohmann::json row =
+          nlohmann::json::parse(eval::FormatPlanJson(scenario, r, world_s, eval::CurrentBuild()));
       row["map"] = m.name;
       row["query"] = query;
       all.push_back(row);

@@ -2,7 +2,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -11,24 +10,19 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include "marsupial/cli/command.hpp"
 #include "marsupial/cli/commands.hpp"
 #include "marsupial/eval/evaluate.hpp"
 #include "marsupial/eval/metrics_json.hpp"
-#include "marsupial/maps/builtin_worlds.hpp"
 #include "marsupial/maps/world.hpp"
-#include "marsupial/mission/atomic_file.hpp"
 #include "marsupial/mission/input_error.hpp"
-#include "marsupial/mission/mission_io.hpp"
 #include "marsupial/mission/scenario_io.hpp"
-#include "marsupial/planner/plan.hpp"
-#include "marsupial/sim/model.hpp"
-#include "marsupial/sim/simulation.hpp"
-
-#include "run_files.hpp"
+#include "marsupial/pipeline/builtin_scenario.hpp"
+#include "marsupial/pipeline/load_world.hpp"
+#include "marsupial/pipeline/run.hpp"
+#include "marsupial/sim/recorder.hpp"
 
 namespace marsupial::cli {
 namespace {
@@ -88,13 +82,12 @@ class ElapsedTicker {
   std::jthread thread_;
 };
 
-// Passes rows on to the CSV files and shows simulated time against the mission's length.
+// Shows simulated time against the mission's length while the rows go to the run folder.
 class ProgressRecorder final : public sim::Recorder {
  public:
-  ProgressRecorder(sim::Recorder& inner, const Progress& progress, double mission_time_s)
-      : inner_(inner), progress_(progress), mission_time_s_(mission_time_s), start_(Clock::now()) {}
+  explicit ProgressRecorder(const Progress& progress) : progress_(progress), start_(Clock::now()) {}
+  void SetMissionTime(double mission_time_s) { mission_time_s_ = mission_time_s; }
   void Uav(const sim::UavRow& row) override {
-    inner_.Uav(row);
     if (!progress_.enabled()) return;
     const auto now = Clock::now();
     if (now - last_ < std::chrono::milliseconds(250)) return;
@@ -111,17 +104,15 @@ class ProgressRecorder final : public sim::Recorder {
     line += fmt::format(" (x{:.1f} real time)", rate);
     progress_.Line(line);
   }
-  void Ugv(const sim::UgvRow& row) override { inner_.Ugv(row); }
-  void Event(const sim::EventRow& row) override { inner_.Event(row); }
-  void Tether(double t, const std::vector<sim::TetherJointRow>& joints) override {
-    inner_.Tether(t, joints);
-  }
-  void Flush() override { inner_.Flush(); }
+  void Ugv(const sim::UgvRow& /*row*/) override {}
+  void Event(const sim::EventRow& /*row*/) override {}
+  void Tether(double /*t*/, const std::vector<sim::TetherJointRow>& /*joints*/) override {}
+  void Flush() override {}
+  void Restart() { start_ = Clock::now(); }
 
  private:
-  sim::Recorder& inner_;
   const Progress& progress_;
-  double mission_time_s_;
+  double mission_time_s_ = 0.0;
   Clock::time_point start_;
   Clock::time_point last_{};
 };
@@ -133,64 +124,14 @@ E ParseEnum(const std::string& flag, const std::string& text) {
   return *value;
 }
 
-// The scenario of a built-in world: its map, workspace, start and goal, defaults elsewhere.
-Scenario BuiltinScenario(const std::string& name) {
-  if (!maps::IsBuiltinWorld(name)) {
-    std::string names;
-    for (const std::string& n : maps::BuiltinWorldNames()) names += (names.empty() ? "" : "|") + n;
-    throw InputError("--world", name, "must be one of " + names);
-  }
-  const maps::BuiltinWorld world = maps::MakeBuiltinWorld(name, maps::DefaultBuiltinWorldDir());
-  Scenario s;
-  s.map.path = "builtin:" + name;
-  s.workspace = {world.workspace.min, world.workspace.max};
-  s.start.p_WG_xy = world.ugv_start.head<2>();
-  s.start.yaw_WG = world.ugv_start_yaw;
-  s.goal.p_WA = world.uav_goal;
-  return s;
-}
-
-maps::World LoadWorld(const Scenario& scenario) {
-  std::optional<maps::World> world = eval::LoadScenarioWorld(scenario);
-  if (world) return std::move(*world);
-  maps::WorldOptions options;
-  return maps::MakeFlatWorld({scenario.workspace.min, scenario.workspace.max}, 0.05, options);
-}
-
-// Leaves metrics.json and report.html naming the stage that failed.
-ExitCode Fail(const std::filesystem::path& dir,
-              eval::RunStage stage,
-              const std::string& reason,
-              const Scenario& scenario) {
-  eval::RunOutcome outcome;
-  outcome.ok = false;
-  outcome.failed = true;
-  outcome.stage = stage;
-  outcome.reason = reason;
-  outcome.folder = dir.string();
-  outcome.winch_mode = std::string(EnumName(scenario.sim.winch_mode));
-  outcome.backend = std::string(EnumName(scenario.sim.backend));
-  outcome.wall_time = NAN;
-  outcome.real_time_factor = NAN;
-  WriteFileAtomically(dir / "metrics.json", eval::FormatFailureJson(outcome));
-  eval::WriteFailureReport(dir, outcome);
-  std::cerr << "marsupial run: " << eval::ToString(stage) << " failed: " << reason << "\n";
-  return ExitCode::kExpectedFailure;
-}
-
-std::ofstream OpenCsv(const std::filesystem::path& path) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-  return out;
-}
-
 ExitCode RunAll(const RunFlags& flags) {
   if (!flags.scenario.empty() && !flags.world.empty()) {
     throw InputError("--world", flags.world, "cannot be given with a scenario file");
   }
-  Scenario scenario = flags.scenario.empty()
-                          ? BuiltinScenario(flags.world.empty() ? kDefaultWorld : flags.world)
-                          : LoadScenario(flags.scenario);
+  Scenario scenario =
+      flags.scenario.empty()
+          ? pipeline::BuiltinScenario(flags.world.empty() ? kDefaultWorld : flags.world)
+          : LoadScenario(flags.scenario);
   if (!flags.winch.empty()) scenario.sim.winch_mode = ParseEnum<WinchMode>("--winch", flags.winch);
   if (!flags.backend.empty()) {
     scenario.sim.backend = ParseEnum<TetherBackend>("--backend", flags.backend);
@@ -198,11 +139,6 @@ ExitCode RunAll(const RunFlags& flags) {
   scenario.Validate();
 
   const Progress progress;
-  const std::filesystem::path dir = flags.output;
-  std::filesystem::create_directories(dir);
-  SaveScenario(dir / "config.yaml", scenario);
-
-  // Plan.
   const auto t_world = Clock::now();
   const maps::World world = [&] {
     const ElapsedTicker ticker(
@@ -210,87 +146,58 @@ ExitCode RunAll(const RunFlags& flags) {
         fmt::format("loading the world ({})",
                     scenario.map.path.empty() ? "flat ground" : scenario.map.path),
         " (map, ground and distance field)");
-    return LoadWorld(scenario);
+    return pipeline::LoadWorld(scenario);
   }();
   const double world_build_s = Seconds(t_world);
   progress.Stage(fmt::format("world ready in {:.1f} s", world_build_s));
-  const planner::PlanResult plan = [&] {
-    const ElapsedTicker ticker(
-        progress,
-        fmt::format("planning with {}", EnumName(scenario.planner.planner)),
-        fmt::format(" (time limit {:.0f} s)", scenario.planner.time_limit_s));
-    return planner::Plan(scenario, world);
+
+  ProgressRecorder observer(progress);
+  std::optional<ElapsedTicker> ticker;
+  pipeline::RunOptions options;
+  options.output_dir = flags.output;
+  options.should_stop = [] { return StopRequested(); };
+  options.world_build_s = world_build_s;
+  options.observer = &observer;
+  options.on_mission = [&observer](const Mission& mission) {
+    observer.SetMissionTime(mission.HasTimes() ? *mission.waypoints.back().time_s : 0.0);
+  };
+  options.on_stage = [&](eval::RunStage stage, bool began, const std::string& line) {
+    if (stage == eval::RunStage::kPlan && began) {
+      ticker.emplace(progress, line.substr(0, line.find(" (")), line.substr(line.find(" (")));
+      return;
+    }
+    ticker.reset();
+    if (stage == eval::RunStage::kSimulate && began) {
+      observer.Restart();
+      return;
+    }
+    if (stage == eval::RunStage::kPlan || stage == eval::RunStage::kSimulate) {
+      progress.Done();
+      progress.Stage(line);
+    } else {
+      progress.Stage(line);
+    }
+  };
+  const pipeline::RunResult result = [&] {
+    pipeline::RunResult r = pipeline::Run(scenario, world, options);
+    ticker.reset();
+    return r;
   }();
-  WriteFileAtomically(dir / "plan.json", PlanJson(scenario, plan, world_build_s).dump(2) + "\n");
-  if (plan.status != planner::PlanStatus::kSolved) {
-    return Fail(dir,
-                eval::RunStage::kPlan,
-                std::string(planner::ToString(plan.status)) + ": " + plan.reason,
-                scenario);
-  }
-  const Mission mission = ToMission(plan);
-  SaveMission(dir / "plan.yaml", mission);
-  SaveMission(dir / "mission.yaml", mission);
-  progress.Stage(fmt::format("planned {} waypoints in {:.2f} s: {}",
-                             mission.waypoints.size(),
-                             plan.planning_time_s + plan.optimization_time_s,
-                             plan.reason));
-  if (StopRequested()) return StopExitCode();
-
-  // Simulate.
-  const sim::Model model = sim::MakeModel(scenario.robot, scenario.tether, scenario.sim, &world);
-  sim::SimSummary summary;
-  {
-    std::ofstream uav = OpenCsv(dir / "uav.csv");
-    std::ofstream ugv = OpenCsv(dir / "ugv.csv");
-    std::ofstream events = OpenCsv(dir / "events.csv");
-    std::ofstream tether = OpenCsv(dir / "tether.csv");
-    sim::CsvRecorder csv(uav, ugv, events, tether);
-    const double mission_time_s = mission.HasTimes() ? *mission.waypoints.back().time_s : 0.0;
-    ProgressRecorder recorder(csv, progress, mission_time_s);
-    sim::SimulationOptions options;
-    options.should_stop = [] { return StopRequested(); };
-    if (scenario.start.p_WA) options.uav_start = *scenario.start.p_WA;
-    summary = sim::Simulate(model, mission, std::move(options), &recorder);
-    recorder.Flush();
-  }
   progress.Done();
-  const nlohmann::ordered_json summary_json = SummaryJson(summary, scenario.sim.winch_mode);
-
-  WriteFileAtomically(dir / "summary.json", summary_json.dump(2) + "\n");
-  progress.Stage(fmt::format("simulated {:.1f} s in {:.1f} s: {}, {} of {} targets",
-                             summary.sim_time_s,
-                             summary.wall_time_s,
-                             sim::SimStatusName(summary.status),
-                             summary.targets_reached,
-                             summary.targets_total));
-  if (summary.status == sim::SimStatus::kInterrupted) {
-    Fail(dir, eval::RunStage::kSimulate, "interrupted", scenario);
+  if (result.interrupted) {
+    std::cerr << "marsupial run: interrupted\n";
     return StopRequested() ? StopExitCode() : ExitCode::kInterrupted;
   }
-
-  // Evaluate and report; a simulation that did not complete is still evaluated up to its end.
-  progress.Stage("evaluating");
-  eval::Evaluation evaluation;
-  try {
-    evaluation = eval::EvaluateRunFolder(dir, &world);
-  } catch (const std::exception& e) {
-    return Fail(dir, eval::RunStage::kEvaluate, e.what(), scenario);
+  if (!result.evaluation) {
+    std::cerr << "marsupial run: " << eval::ToString(*result.failed_stage)
+              << " failed: " << result.reason << "\n";
+    return ExitCode::kExpectedFailure;
   }
-  if (summary.status != sim::SimStatus::kCompleted) {
-    evaluation.outcome.ok = false;
-    evaluation.outcome.failed = true;
-    evaluation.outcome.stage = eval::RunStage::kSimulate;
-    evaluation.outcome.reason = std::string(sim::SimStatusName(summary.status)) +
-                                (summary.message.empty() ? "" : ": " + summary.message);
-    WriteFileAtomically(dir / "metrics.json",
-                        eval::FormatMetricsJson(evaluation.metrics, evaluation.outcome));
-  }
+  const eval::Evaluation& evaluation = *result.evaluation;
   std::cout << eval::FormatMetricsTable(evaluation.metrics, evaluation.outcome);
-  std::cout << "run folder: " << dir.string() << " (report: " << (dir / "report.html").string()
-            << ")\n";
-  return evaluation.outcome.ok && !evaluation.outcome.failed ? ExitCode::kSuccess
-                                                             : ExitCode::kExpectedFailure;
+  std::cout << "run folder: " << options.output_dir.string()
+            << " (report: " << (options.output_dir / "report.html").string() << ")\n";
+  return result.ok ? ExitCode::kSuccess : ExitCode::kExpectedFailure;
 }
 
 }  // namespace

@@ -9,22 +9,21 @@
 #include <CLI/CLI.hpp>
 #include <fcntl.h>
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include "marsupial/cli/command.hpp"
 #include "marsupial/cli/commands.hpp"
-#include "marsupial/maps/builtin_worlds.hpp"
+#include "marsupial/eval/csv_recorder.hpp"
+#include "marsupial/eval/summary_file.hpp"
 #include "marsupial/maps/world.hpp"
 #include "marsupial/mission/atomic_file.hpp"
 #include "marsupial/mission/input_error.hpp"
 #include "marsupial/mission/mission_io.hpp"
 #include "marsupial/mission/scenario_io.hpp"
+#include "marsupial/pipeline/load_world.hpp"
 #include "marsupial/sim/live_command.hpp"
 #include "marsupial/sim/model.hpp"
 #include "marsupial/sim/simulation.hpp"
-
-#include "run_files.hpp"
 
 namespace marsupial::cli {
 namespace {
@@ -49,8 +48,8 @@ E ParseEnum(const std::string& flag, const std::string& text) {
 }
 
 // The box the world's distance field covers: around every waypoint, 2 m beyond.
-maps::Box MissionBox(const Mission& mission) {
-  maps::Box box = maps::Box::Empty();
+Box MissionBox(const Mission& mission) {
+  Box box = Box::Empty();
   for (const Waypoint& w : mission.waypoints) {
     box = box.Including(w.p_WG).Including(w.p_WA);
   }
@@ -81,19 +80,17 @@ ExitCode RunSimulate(const SimulateFlags& flags) {
     mission.waypoints.resize(static_cast<std::size_t>(flags.waypoints));
   }
 
-  std::optional<maps::World> world;
-  if (!scenario.map.path.empty()) {
-    std::filesystem::path path = scenario.map.path;
-    if (scenario.map.IsBuiltin()) {
-      path = maps::MakeBuiltinWorld(scenario.map.BuiltinName(), maps::DefaultBuiltinWorldDir())
-                 .map_path;
+  // The field covers the scenario's workspace (with every waypoint in it); without a scenario
+  // file, the mission's box. config.yaml records it, so `evaluate` builds the same world.
+  if (flags.config.empty()) {
+    scenario.workspace = MissionBox(mission);
+  } else {
+    for (const Waypoint& w : mission.waypoints) {
+      scenario.workspace = scenario.workspace.Including(w.p_WG).Including(w.p_WA);
     }
-    maps::WorldOptions options;
-    options.map.unknown = scenario.map.unknown_space == UnknownSpace::kOccupied
-                              ? maps::UnknownSpace::kOccupied
-                              : maps::UnknownSpace::kFree;
-    world = maps::LoadWorld(path, MissionBox(mission), options);
   }
+  std::optional<maps::World> world;
+  if (!scenario.map.path.empty()) world = pipeline::LoadWorld(scenario);
   const sim::Model model =
       sim::MakeModel(scenario.robot, scenario.tether, scenario.sim, world ? &*world : nullptr);
 
@@ -105,7 +102,7 @@ ExitCode RunSimulate(const SimulateFlags& flags) {
   std::ofstream ugv = OpenCsv(dir / "ugv.csv");
   std::ofstream events = OpenCsv(dir / "events.csv");
   std::ofstream tether = OpenCsv(dir / "tether.csv");
-  sim::CsvRecorder recorder(uav, ugv, events, tether);
+  eval::CsvRecorder recorder(uav, ugv, events, tether);
 
   sim::SimulationOptions options;
   options.should_stop = [] { return StopRequested(); };
@@ -123,9 +120,10 @@ ExitCode RunSimulate(const SimulateFlags& flags) {
   const sim::SimSummary summary = sim::Simulate(model, mission, std::move(options), &recorder);
   if (command_fd >= 0) close(command_fd);
 
-  const nlohmann::ordered_json json = SummaryJson(summary, scenario.sim.winch_mode);
-
-  WriteFileAtomically(dir / "summary.json", json.dump(2) + "\n");
+  recorder.Flush();
+  eval::WriteSummaryFile(
+      dir / "summary.json",
+      {.summary = summary, .winch_mode = scenario.sim.winch_mode, .build = eval::CurrentBuild()});
   std::cout << fmt::format(
       "{}: {} of {} targets reached, {:.1f} s simulated in {:.1f} s (real-time factor {:.2f}), "
       "{} backend{}\n",

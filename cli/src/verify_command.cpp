@@ -11,13 +11,11 @@
 
 #include "marsupial/cli/command.hpp"
 #include "marsupial/cli/commands.hpp"
-#include "marsupial/maps/builtin_worlds.hpp"
-#include "marsupial/maps/clearance.hpp"
-#include "marsupial/maps/drivable_ground.hpp"
 #include "marsupial/maps/world.hpp"
 #include "marsupial/mission/input_error.hpp"
 #include "marsupial/mission/mission_io.hpp"
 #include "marsupial/mission/scenario_io.hpp"
+#include "marsupial/pipeline/load_world.hpp"
 #include "marsupial/planner/plan.hpp"
 #include "marsupial/planner/verify.hpp"
 
@@ -35,16 +33,6 @@ struct VerifyFlags {
   bool no_ugv = false;
 };
 
-// The obstacles of a map file: its `<stem>_obstacles.bt` companion, else the map without the
-// ground derived from it.
-maps::OccupancyMap LoadObstacles(const std::filesystem::path& path,
-                                 const maps::MapOptions& options) {
-  const std::filesystem::path companion = maps::ObstaclesPathFor(path);
-  if (std::filesystem::exists(companion)) return maps::OccupancyMap::Load(companion, options);
-  const maps::OccupancyMap map = maps::OccupancyMap::Load(path, options);
-  return maps::WithoutGround(map, maps::Ground::Derive(map));
-}
-
 double ParseClearance(const std::string& flag, const std::string& text) {
   const double value = ParseFinite(flag, text);
   if (value < 0.0) throw InputError(flag, text, "must be >= 0");
@@ -57,29 +45,23 @@ ExitCode RunVerify(const VerifyFlags& flags) {
   }
   const Mission mission = LoadMission(flags.mission);
   planner::VerifyOptions options;
-  maps::MapOptions map_options;
-  std::filesystem::path map_path;
-  std::optional<maps::OccupancyMap> scenario_obstacles;
+  Scenario scenario;
   if (!flags.scenario.empty()) {
-    const Scenario scenario = LoadScenario(flags.scenario);
+    scenario = LoadScenario(flags.scenario);
     options = planner::MakeVerifyOptions(scenario);
-    map_options.unknown = scenario.map.unknown_space == UnknownSpace::kOccupied
-                              ? maps::UnknownSpace::kOccupied
-                              : maps::UnknownSpace::kFree;
     if (scenario.map.path.empty()) {
       throw InputError(flags.scenario, 0, "map.path", "", "verify needs a map");
     }
-    map_path = scenario.map.path;
-    if (scenario.map.IsBuiltin()) {
-      map_path = maps::MakeBuiltinWorld(scenario.map.BuiltinName(), maps::DefaultBuiltinWorldDir())
-                     .map_path;
-    }
-    if (!scenario.map.obstacles_path.empty()) {
-      scenario_obstacles = maps::OccupancyMap::Load(scenario.map.obstacles_path, map_options);
-    }
   } else {
-    map_path = flags.map;
+    scenario.map.path = flags.map;
+    scenario.workspace = Box::Empty();
   }
+  // The world of the scenario, its field grown to hold every waypoint (the field only bounds
+  // which states need the exact search).
+  for (const Waypoint& w : mission.waypoints) {
+    scenario.workspace = scenario.workspace.Including(w.p_WG).Including(w.p_WA);
+  }
+  if (flags.scenario.empty()) scenario.workspace = scenario.workspace.Inflated(1.0);
   if (!flags.outlet.empty()) options.p_GO = ParseVector3("--outlet", flags.outlet);
   if (!flags.uav_clearance.empty()) {
     options.uav_clearance = ParseClearance("--uav-clearance", flags.uav_clearance);
@@ -92,14 +74,9 @@ ExitCode RunVerify(const VerifyFlags& flags) {
   }
   if (flags.no_ugv) options.check_ugv = false;
 
-  const maps::OccupancyMap obstacles =
-      scenario_obstacles ? std::move(*scenario_obstacles) : LoadObstacles(map_path, map_options);
-  std::vector<planner::VerifyWaypoint> waypoints;
-  for (const Waypoint& w : mission.waypoints) {
-    waypoints.push_back(
-        {.p_WG = w.p_WG, .yaw_WG = w.yaw_WG, .p_WA = w.p_WA, .tether_length = w.tether_length});
-  }
-  const planner::VerifyReport report = planner::VerifyPath(waypoints, obstacles, options);
+  const maps::World world = pipeline::LoadWorld(scenario);
+  const planner::VerifyReport report =
+      planner::VerifyPath(mission.waypoints, world.obstacles, options, &world.field);
 
   const auto shown = [](double value) {
     return value == std::numeric_limits<double>::infinity() ? std::string("-")

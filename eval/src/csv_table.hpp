@@ -27,6 +27,8 @@ class CsvTable {
   /// A whole column as numbers.
   std::vector<double> Numbers(const std::string& name) const;
   const std::filesystem::path& path() const { return path_; }
+  /// The 1-based file line of a row.
+  int Line(std::size_t row) const { return lines_[row]; }
 
  private:
   std::filesystem::path path_;

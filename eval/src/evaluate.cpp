@@ -25,7 +25,7 @@ EvaluationSetup MakeEvaluationSetup(const Scenario& scenario, const Mission& mis
         {.p_WG = w.p_WG, .yaw_WG = w.yaw_WG, .p_WA = w.p_WA, .tether_length = w.tether_length});
   }
   setup.p_GO = scenario.robot.winch.p_GO;
-  setup.ugv_body_size = scenario.robot.ugv.body_size;
+  setup.ugv_body = maps::UgvBody::Of(scenario.robot.ugv);
   setup.weight_per_length = scenario.tether.WeightPerLength();
   if (scenario.map.path.empty()) setup.ground_z = 0.0;
   setup.uav_clearance = scenario.robot.uav.clearance;
@@ -42,16 +42,19 @@ RunOutcome MakeRunOutcome(const RunFolder& run, const Metrics& metrics) {
   outcome.wall_time = NAN;
   outcome.real_time_factor = NAN;
   if (run.summary) {
-    outcome.sim_status = run.summary->status;
-    outcome.wall_time = run.summary->wall_time_s;
-    outcome.real_time_factor = run.summary->real_time_factor;
-    if (!run.summary->backend.empty()) outcome.backend = run.summary->backend;
+    const sim::SimSummary& s = run.summary->summary;
+    outcome.sim_status = std::string(EnumName(s.status));
+    outcome.wall_time = s.wall_time_s;
+    outcome.real_time_factor = s.real_time_factor;
+    outcome.backend = std::string(EnumName(s.backend));
+    outcome.winch_mode = std::string(EnumName(run.summary->winch_mode));
   }
   const PaperMetrics& p = metrics.paper;
-  if (run.summary && run.summary->status != "completed") {
+  if (run.summary && run.summary->summary.status != sim::SimStatus::kCompleted) {
+    const sim::SimSummary& s = run.summary->summary;
     outcome.ok = false;
-    outcome.reason = "simulation " + run.summary->status +
-                     (run.summary->message.empty() ? "" : ": " + run.summary->message);
+    outcome.reason = "simulation " + std::string(EnumName(s.status)) +
+                     (s.message.empty() ? "" : ": " + s.message);
   } else if (p.targets_reached < p.targets_total) {
     outcome.ok = false;
     outcome.reason = fmt::format("{} of {} targets reached", p.targets_reached, p.targets_total);
@@ -125,14 +128,13 @@ std::string FormatMetricsTable(const Metrics& m, const RunOutcome& outcome) {
 }
 
 Evaluation EvaluateRunFolder(const std::filesystem::path& dir, const maps::World* world) {
-  const RunFolder run = LoadRunFolder(dir);
-  std::optional<maps::World> loaded;
-  if (world == nullptr) {
-    loaded = LoadScenarioWorld(run.config);
-    if (loaded) world = &*loaded;
-  }
+  return EvaluateRun(LoadRunFolder(dir), world);
+}
+
+Evaluation EvaluateRun(const RunFolder& run, const maps::World* world) {
+  const std::filesystem::path& dir = run.dir;
   Evaluation e;
-  const double sim_time = run.summary ? run.summary->sim_time_s : NAN;
+  const double sim_time = run.summary ? run.summary->summary.sim_time_s : NAN;
   e.metrics =
       ComputeMetrics(run.recording, MakeEvaluationSetup(run.config, run.mission), world, sim_time);
   e.outcome = MakeRunOutcome(run, e.metrics);

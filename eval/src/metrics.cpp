@@ -7,6 +7,8 @@
 
 #include "marsupial/catenary/solver.hpp"
 #include "marsupial/eval/tether_shape.hpp"
+#include "marsupial/maps/ugv_body.hpp"
+#include "marsupial/maps/voxel_index.hpp"
 #include "marsupial/maps/world.hpp"
 
 namespace marsupial::eval {
@@ -28,12 +30,12 @@ std::size_t NearestInTime(const std::vector<Sample>& samples, double t) {
 
 Eigen::Vector3d Horizontal(const Eigen::Vector3d& p) { return {p.x(), p.y(), 0.0}; }
 
-bool EndsWaypoint(const std::string& kind, bool* reached) {
-  if (kind == "waypoint_reached") {
+bool EndsWaypoint(sim::SimEvent kind, bool* reached) {
+  if (kind == sim::SimEvent::kWaypointReached) {
     *reached = true;
     return true;
   }
-  if (kind == "waypoint_missed") {
+  if (kind == sim::SimEvent::kWaypointMissed) {
     *reached = false;
     return true;
   }
@@ -66,7 +68,7 @@ std::size_t ActiveWaypoint(const std::vector<double>& t_end, double t) {
   return t_end.size();
 }
 
-catenary::Catenary PlannedCatenary(const PlannedWaypoint& w, const EvaluationSetup& setup) {
+catenary::Catenary PlannedCatenary(const Waypoint& w, const EvaluationSetup& setup) {
   const double c = std::cos(w.yaw_WG);
   const double s = std::sin(w.yaw_WG);
   const Eigen::Vector3d p_WO = w.p_WG + Eigen::Vector3d(c * setup.p_GO.x() - s * setup.p_GO.y(),
@@ -141,17 +143,24 @@ CatenaryErrorMetrics ComputeCatenaryError(const Recording& recording,
   return m;
 }
 
-double UgvBodyClearance(const maps::World& world,
-                        const UgvSample& s,
-                        const EvaluationSetup& setup) {
-  // The body box stands one voxel above the pose point, so the drivable ground never counts.
-  const double lift = world.obstacles.resolution();
-  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-  X_WB.linear() = Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  X_WB.translation() = s.p_WG + Eigen::Vector3d(0.0, 0.0, lift + 0.5 * setup.ugv_body_size.z());
-  const maps::ShapeClearance c =
-      world.collision.Box(X_WB, setup.ugv_body_size, setup.clearance_max);
-  return c.collides ? 0.0 : c.distance;
+// The obstacle voxels the UGV body could come within the search cap of along its recording.
+maps::VoxelIndex UgvVoxels(const maps::World& world,
+                           const Recording& recording,
+                           const EvaluationSetup& setup) {
+  Box pose_points = Box::Empty();
+  for (const UgvSample& s : recording.ugv) pose_points = pose_points.Including(s.p_WG);
+  return maps::VoxelIndex(world.obstacles, setup.ugv_body.Reach(pose_points, setup.clearance_max));
+}
+
+// The body's exact clearance, searched out to twice as far each time up to clearance_max.
+double UgvClearance(const maps::VoxelIndex& voxels,
+                    const EvaluationSetup& setup,
+                    const UgvSample& s) {
+  for (double cap = std::min(0.5, setup.clearance_max);;
+       cap = std::min(2.0 * cap, setup.clearance_max)) {
+    const double d = maps::UgvBodyClearance(voxels, setup.ugv_body, s.p_WG, s.yaw, cap);
+    if (d < cap || cap >= setup.clearance_max) return d;
+  }
 }
 
 ClearanceMetrics ComputeClearances(const Recording& recording,
@@ -183,6 +192,7 @@ ClearanceMetrics ComputeClearances(const Recording& recording,
       }
     }
   }
+  const maps::VoxelIndex ugv_voxels = UgvVoxels(world, recording, setup);
   for (std::size_t i = 0; i < times.size(); ++i) {
     const double t = times[i];
     m.t.push_back(t);
@@ -192,7 +202,7 @@ ClearanceMetrics ComputeClearances(const Recording& recording,
     double ugv = kNan;
     if (!recording.ugv.empty()) {
       const UgvSample& s = recording.ugv[NearestInTime(recording.ugv, t)];
-      ugv = UgvBodyClearance(world, s, setup);
+      ugv = UgvClearance(ugv_voxels, setup, s);
       if (ugv < m.ugv) {
         m.ugv = ugv;
         m.t_ugv = s.t;
@@ -221,7 +231,7 @@ PlanComparison ComparePlan(const Recording& recording,
                            const std::vector<double>& t_end,
                            const std::vector<bool>& reached) {
   PlanComparison c;
-  const std::vector<PlannedWaypoint>& w = setup.waypoints;
+  const std::vector<Waypoint>& w = setup.waypoints;
   const std::size_t n = w.size();
   c.waypoints.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -343,7 +353,7 @@ Metrics ComputeMetrics(const Recording& recording,
   if (world != nullptr) m.min_dist = ComputeClearances(recording, setup, *world);
   m.plan = ComparePlan(recording, setup, t_end, reached);
   m.tension = ComputeTension(recording);
-  for (const Event& event : recording.events) ++m.events[event.kind];
+  for (const Event& event : recording.events) ++m.events[std::string(EnumName(event.kind))];
   return m;
 }
 

@@ -5,6 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "marsupial/eval/build_info.hpp"
+
+#include "json_fields.hpp"
+
 namespace marsupial::eval {
 namespace {
 
@@ -44,6 +48,7 @@ ordered_json Head(const RunOutcome& outcome) {
       outcome.failed ? ordered_json(ToString(outcome.stage)) : ordered_json(nullptr);
   j["reason"] = outcome.reason;
   j["run"] = RunJson(outcome);
+  j["build"] = internal::BuildJson(CurrentBuild());
   return j;
 }
 

@@ -10,6 +10,7 @@
 #include "marsupial/catenary/solver.hpp"
 #include "marsupial/eval/evaluate.hpp"
 #include "marsupial/eval/report.hpp"
+#include "marsupial/maps/world.hpp"
 #include "marsupial/mission/atomic_file.hpp"
 
 namespace marsupial::eval {
@@ -78,7 +79,7 @@ json Voxels(const maps::World& world, const std::vector<Eigen::Vector3d>& path) 
   const double size = world.obstacles.resolution();
   json v{{"size", size}, {"origin", {0.0, 0.0, 0.0}}, {"ijk", json::array()}};
   if (path.empty()) return v;
-  maps::Box box{.min = path.front(), .max = path.front()};
+  Box box{.min = path.front(), .max = path.front()};
   for (const Eigen::Vector3d& p : path) {
     box.min = box.min.cwiseMin(p);
     box.max = box.max.cwiseMax(p);
@@ -151,7 +152,7 @@ json Scene(const RunFolder& run, const EvaluationSetup& setup, const maps::World
   json waypoints = json::array();
   json curves = json::array();
   std::vector<Eigen::Vector3d> all;
-  for (const PlannedWaypoint& w : setup.waypoints) {
+  for (const Waypoint& w : setup.waypoints) {
     Append(planned_uav, w.p_WA);
     Append(planned_ugv, w.p_WG);
     Append(waypoints, w.p_WA);

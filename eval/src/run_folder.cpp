@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "marsupial/maps/builtin_worlds.hpp"
+#include "marsupial/mission/enum_names.hpp"
 #include "marsupial/mission/input_error.hpp"
 #include "marsupial/mission/mission_io.hpp"
 #include "marsupial/mission/scenario_io.hpp"
@@ -112,39 +112,17 @@ std::vector<Event> ReadEvents(const std::filesystem::path& path) {
   const std::size_t detail = table.Column("detail");
   std::vector<Event> events(table.rows());
   for (std::size_t r = 0; r < table.rows(); ++r) {
+    const std::string& name = table.Text(r, kind);
+    const std::optional<sim::SimEvent> event = EnumFromName<sim::SimEvent>(name);
+    if (!event) {
+      throw InputError(path.string(), table.Line(r), "event", name, EnumRule<sim::SimEvent>());
+    }
     events[r] = {.t = table.Number(r, t),
-                 .kind = table.Text(r, kind),
+                 .kind = *event,
                  .waypoint = static_cast<int>(table.Number(r, waypoint)),
                  .detail = table.Text(r, detail)};
   }
   return events;
-}
-
-RunSummary ReadSummary(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(
-        path.string(), 0, "file", "summary.json", std::string("is not JSON: ") + e.what());
-  }
-  const auto number = [&](const char* key) {
-    return j.contains(key) && j[key].is_number() ? j[key].get<double>() : 0.0;
-  };
-  const auto text = [&](const char* key) {
-    return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
-  };
-  RunSummary s;
-  s.status = text("status");
-  s.sim_time_s = number("sim_time");
-  s.wall_time_s = number("wall_time");
-  s.real_time_factor = number("real_time_factor");
-  s.targets_total = static_cast<int>(number("targets_total"));
-  s.targets_reached = static_cast<int>(number("targets_reached"));
-  s.backend = text("backend");
-  s.message = text("message");
-  return s;
 }
 
 // The outlet at each tether frame, from the UGV row nearest in time.
@@ -182,42 +160,13 @@ RunFolder LoadRunFolder(const std::filesystem::path& dir) {
   run.config = LoadScenario(dir / "config.yaml");
   run.mission = LoadMission(dir / "mission.yaml");
   if (std::filesystem::exists(dir / "summary.json"))
-    run.summary = ReadSummary(dir / "summary.json");
+    run.summary = ReadSummaryFile(dir / "summary.json");
   run.recording.uav = ReadUav(dir / "uav.csv");
   run.recording.ugv = ReadUgv(dir / "ugv.csv");
   run.recording.tether = ReadTether(dir / "tether.csv");
   run.recording.events = ReadEvents(dir / "events.csv");
   AttachOutlets(run.config, run.recording);
   return run;
-}
-
-std::optional<maps::World> LoadScenarioWorld(const Scenario& scenario) {
-  const MapConfig& map = scenario.map;
-  if (map.path.empty()) return std::nullopt;
-  maps::WorldOptions options;
-  options.map.unknown = map.unknown_space == UnknownSpace::kOccupied ? maps::UnknownSpace::kOccupied
-                                                                     : maps::UnknownSpace::kFree;
-  const maps::Box workspace{.min = scenario.workspace.min, .max = scenario.workspace.max};
-  if (map.IsBuiltin()) {
-    const maps::BuiltinWorld world =
-        maps::MakeBuiltinWorld(map.BuiltinName(), maps::DefaultBuiltinWorldDir());
-    return maps::LoadWorld(world.map_path, workspace, options);
-  }
-  if (map.obstacles_path.empty() && map.traversability_path.empty()) {
-    return maps::LoadWorld(map.path, workspace, options);
-  }
-  std::optional<maps::OccupancyMap> obstacles;
-  std::optional<maps::OccupancyMap> traversability;
-  if (!map.obstacles_path.empty())
-    obstacles = maps::OccupancyMap::Load(map.obstacles_path, options.map);
-  if (!map.traversability_path.empty()) {
-    traversability = maps::OccupancyMap::Load(map.traversability_path, options.map);
-  }
-  return maps::MakeWorld(maps::OccupancyMap::Load(map.path, options.map),
-                         std::move(obstacles),
-                         std::move(traversability),
-                         workspace,
-                         options);
 }
 
 }  // namespace marsupial::eval

@@ -61,12 +61,14 @@ World MakeWorld(OccupancyMap map,
   OccupancyMap without_ground = obstacles ? std::move(*obstacles) : WithoutGround(map, ground);
   DistanceField field = DistanceField::Build(without_ground, workspace, options.field);
   CollisionChecker collision(without_ground);
+  VoxelIndex voxels(without_ground, workspace.Inflated(World::kVoxelMargin));
   return World{.map = std::move(map),
                .obstacles = std::move(without_ground),
                .field = std::move(field),
                .ground = std::move(ground),
                .workspace = workspace,
-               .collision = std::move(collision)};
+               .collision = std::move(collision),
+               .voxels = std::move(voxels)};
 }
 
 World MakeFlatWorld(const Box& workspace, double resolution, const WorldOptions& options) {
@@ -85,12 +87,14 @@ World MakeFlatWorld(const Box& workspace, double resolution, const WorldOptions&
   Ground ground = Ground::Flat(floor, 0.0, resolution);
   DistanceField field = DistanceField::Build(obstacles, workspace, options.field);
   CollisionChecker collision(obstacles);
+  VoxelIndex voxels(obstacles, workspace.Inflated(World::kVoxelMargin));
   return World{.map = std::move(map),
                .obstacles = std::move(obstacles),
                .field = std::move(field),
                .ground = std::move(ground),
                .workspace = workspace,
-               .collision = std::move(collision)};
+               .collision = std::move(collision),
+               .voxels = std::move(voxels)};
 }
 
 }  // namespace marsupial::maps

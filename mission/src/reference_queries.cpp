@@ -145,10 +145,10 @@ GoalConfig LoadReferenceGoal(const std::filesystem::path& path, const std::strin
   return goal;
 }
 
-Box3 LoadReferenceWorkspace(const std::filesystem::path& path) {
+Box LoadReferenceWorkspace(const std::filesystem::path& path) {
   const YAML::Node root = LoadMap(path);
   const detail::YamlReader reader(path.string());
-  Box3 box;
+  Box box;
   constexpr std::array<const char*, 3> kAxes = {"x", "y", "z"};
   for (const auto& item : root) {
     const std::string name = item.first.Scalar();

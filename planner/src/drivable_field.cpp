@@ -44,9 +44,7 @@ void Transform1d(std::vector<double>& f, std::vector<int>& v, std::vector<double
 
 }  // namespace
 
-DrivableField DrivableField::Build(const maps::Ground& ground,
-                                   const maps::Box& box,
-                                   double resolution) {
+DrivableField DrivableField::Build(const maps::Ground& ground, const Box& box, double resolution) {
   DrivableField field;
   field.resolution_ = resolution;
   field.origin_ = box.min.head<2>();

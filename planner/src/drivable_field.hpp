@@ -5,8 +5,8 @@
 
 #include <Eigen/Core>
 
-#include "marsupial/maps/box.hpp"
 #include "marsupial/maps/drivable_ground.hpp"
+#include "marsupial/mission/box.hpp"
 
 namespace marsupial::planner {
 
@@ -17,7 +17,7 @@ class DrivableField {
  public:
   DrivableField() = default;
   /// Builds the field over box's (x, y) extent at `resolution` [m] (> 0).
-  static DrivableField Build(const maps::Ground& ground, const maps::Box& box, double resolution);
+  static DrivableField Build(const maps::Ground& ground, const Box& box, double resolution);
 
   /// Interpolated distance [m], with its gradient when `gradient` is not null.
   double Distance(const Eigen::Vector2d& p, Eigen::Vector2d* gradient = nullptr) const;

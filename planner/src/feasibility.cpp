@@ -12,7 +12,6 @@
 #include "marsupial/planner/tether_search.hpp"
 
 #include "field_bounds.hpp"
-#include "voxel_index.hpp"
 
 namespace marsupial::planner {
 namespace {
@@ -105,9 +104,7 @@ FeasibilityOptions MakeFeasibilityOptions(const RobotConfig& robot,
   options.motion_resolution = planner.motion_check_resolution;
   options.length_tolerance = planner.length_search_tolerance;
   options.ugv_radius = robot.ugv.FootprintRadius();
-  options.ugv_length = robot.ugv.body_size.x();
-  options.ugv_width = robot.ugv.body_size.y();
-  options.ugv_height = robot.ugv.body_size.z();
+  options.ugv_body = maps::UgvBody::Of(robot.ugv);
   options.p_GO = robot.winch.p_GO;
   return options;
 }
@@ -131,23 +128,14 @@ double FeasibilityChecker::UgvClearance(const Eigen::Vector3d& p_WG) const {
 // settled by the exact distance to the voxels above the floor (the rule VerifyPath applies),
 // which needs no margin.
 double FeasibilityChecker::UgvClearance(const Eigen::Vector3d& p_WG, double needed) const {
-  const double bottom = options_.ugv_ground_gap;
-  const double top = std::max(options_.ugv_height, options_.ugv_ground_gap + 1e-3);
-  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-  X_WB.linear() = Eigen::AngleAxisd(options_.ugv_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  X_WB.translation() = p_WG + Eigen::Vector3d(0.0, 0.0, 0.5 * (bottom + top));
-  const Eigen::Vector3d half(
-      0.5 * options_.ugv_length, 0.5 * options_.ugv_width, 0.5 * (top - bottom));
+  const maps::UgvBody& body = options_.ugv_body;
+  const Eigen::Isometry3d X_WB = body.CheckedPose(p_WG, options_.ugv_yaw);
+  const Eigen::Vector3d half = 0.5 * body.CheckedSize();
   const double bound =
       BoxClearanceBound(world_.field, X_WB, half, needed + options_.margin, kUgvFinestCell, 0.0);
   if (bound >= needed + options_.margin) return bound - options_.margin;
-  const double cap = needed + kUgvExactReach;
-  const double reach = half.head<2>().norm() + cap + 0.1;
-  const maps::Box region{X_WB.translation() - Eigen::Vector3d(reach, reach, half.z() + cap + 0.1),
-                         X_WB.translation() + Eigen::Vector3d(reach, reach, half.z() + cap + 0.1)};
-  const VoxelIndex voxels(world_.obstacles, region);
-  return voxels.UprightBoxClearance(
-      X_WB.translation(), options_.ugv_yaw, 2.0 * half, cap, p_WG.z());
+  return maps::UgvBodyClearance(
+      world_.obstacles, body, p_WG, options_.ugv_yaw, needed + kUgvExactReach);
 }
 
 double FeasibilityChecker::UavClearance(const Eigen::Vector3d& p_WA) const {

@@ -19,7 +19,6 @@
 #include "drivable_field.hpp"
 #include "sampling_search.hpp"
 #include "trajectory_optimizer.hpp"
-#include "voxel_index.hpp"
 
 namespace marsupial::planner {
 namespace {
@@ -82,8 +81,8 @@ std::string StateProblem(const StateCheck& check, const FeasibilityOptions& opti
   return "";
 }
 
-std::vector<VerifyWaypoint> ToVerify(const std::vector<PlannedWaypoint>& waypoints) {
-  std::vector<VerifyWaypoint> out;
+std::vector<Waypoint> ToVerify(const std::vector<PlannedWaypoint>& waypoints) {
+  std::vector<Waypoint> out;
   for (const PlannedWaypoint& w : waypoints) {
     out.push_back(
         {.p_WG = w.p_WG, .yaw_WG = w.yaw_WG, .p_WA = w.p_WA, .tether_length = w.tether_length});
@@ -309,6 +308,8 @@ const char* ToString(PlanStatus status) {
       return "no_solution";
     case PlanStatus::kVerificationFailed:
       return "verification_failed";
+    case PlanStatus::kInterrupted:
+      return "interrupted";
   }
   return "";
 }
@@ -318,13 +319,15 @@ VerifyOptions MakeVerifyOptions(const Scenario& scenario) {
   options.ugv_clearance = scenario.robot.ugv.clearance;
   options.uav_clearance = scenario.robot.uav.clearance;
   options.tether_clearance = scenario.tether.clearance;
-  options.ugv_body_size = scenario.robot.ugv.body_size;
+  options.ugv_body = maps::UgvBody::Of(scenario.robot.ugv);
   options.p_GO = scenario.robot.winch.p_GO;
   options.weight_per_length = scenario.tether.WeightPerLength();
   return options;
 }
 
-PlanResult Plan(const Scenario& scenario, const maps::World& world) {
+PlanResult Plan(const Scenario& scenario,
+                const maps::World& world,
+                const PlanOptions& plan_options) {
   const auto t_start = Clock::now();
   FeasibilityOptions options =
       MakeFeasibilityOptions(scenario.robot, scenario.tether, scenario.planner);
@@ -371,13 +374,8 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
   const StateCheck start_check = exact_margin_checker.CheckState(start_xy, start_uav);
   if (start_check.status == StateStatus::kUgvTooClose) {
     // The body's exact distance to the voxels at its heading, as VerifyPath measures it.
-    const Eigen::Vector3d size = scenario.robot.ugv.body_size;
-    const double height = size.z() - options.ugv_ground_gap;
-    const Eigen::Vector3d centre =
-        start_check.p_WG + Eigen::Vector3d(0, 0, options.ugv_ground_gap + 0.5 * height);
-    const VoxelIndex voxels(world.obstacles, maps::Box{centre, centre}.Inflated(2.0));
-    const double exact = voxels.UprightBoxClearance(
-        centre, options.ugv_yaw, {size.x(), size.y(), height}, 2.0, start_check.p_WG.z());
+    const double exact = maps::UgvBodyClearance(
+        world.obstacles, options.ugv_body, start_check.p_WG, options.ugv_yaw, 2.0);
     const std::string where = " at heading " + Format(options.ugv_yaw) + " rad";
     return Refuse(PlanStatus::kStartInCollision,
                   exact < options.ugv_clearance
@@ -456,7 +454,7 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
 
   // The sampling search.
   SamplingProblem problem;
-  const maps::Box ugv_box = world.workspace.Intersection(world.ground.bounds());
+  const Box ugv_box = world.workspace.Intersection(world.ground.bounds());
   problem.ugv_min = ugv_box.min.head<2>();
   problem.ugv_max = ugv_box.max.head<2>();
   problem.ugv_min = problem.ugv_min.cwiseMin(start_xy);
@@ -483,10 +481,17 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
     return from.status == StateStatus::kValid && to.status == StateStatus::kValid &&
            checker.CheckMotion(from, to);
   };
+  problem.should_stop = plan_options.should_stop;
   const SamplingResult search = RunSamplingSearch(problem);
 
   PlanResult result;
   result.iterations = search.iterations;
+  if (search.stopped) {
+    result.status = PlanStatus::kInterrupted;
+    result.reason = "stopped during the search after " + Format(search.planning_time_s) + " s";
+    result.planning_time_s = Seconds(t_start);
+    return result;
+  }
   if (!search.solved) {
     result.status = PlanStatus::kNoSolution;
     result.reason = "no path found in " + Format(search.planning_time_s) + " s (" +
@@ -561,8 +566,21 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
       }
       return spans;
     };
-    const OptimizerOutcome outcome = OptimizeTrajectory(
-        shortcut, world, drivable, optimizer_options, limits, scenario.optimizer, find_violations);
+    const OptimizerOutcome outcome = OptimizeTrajectory(shortcut,
+                                                        world,
+                                                        drivable,
+                                                        optimizer_options,
+                                                        limits,
+                                                        scenario.optimizer,
+                                                        find_violations,
+                                                        0.1,
+                                                        plan_options.should_stop);
+    if (ShouldStop(plan_options.should_stop)) {
+      result.status = PlanStatus::kInterrupted;
+      result.reason = "stopped during the optimisation";
+      result.optimization_time_s = Seconds(t_optimize);
+      return result;
+    }
     bool shortened = false;
     for (std::size_t i = 0; i < input.points.size() && !shortened; ++i) {
       shortened = shortcut.points[i].p_WG != input.points[i].p_WG ||

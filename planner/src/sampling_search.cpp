@@ -333,19 +333,33 @@ std::function<double()> BestCostProbe(const ob::PlannerPtr& planner) {
   return [] { return std::numeric_limits<double>::quiet_NaN(); };
 }
 
-// Set once per process: OMPL draws every generator's seed from this one.
-void SeedOmplOnce(std::uint32_t seed) {
-  static std::once_flag once;
-  std::call_once(once, [seed] {
+// OMPL draws the seed of every generator it builds (planner, samplers, simplifier) from one
+// process-wide seed generator. A search holds this lock from reseeding it until its last
+// generator is built and used, so its result depends only on its own seed, whatever ran before
+// it and on any thread; OMPL's console (which would report the reseed) is silent meanwhile.
+class OmplSeedScope {
+ public:
+  explicit OmplSeedScope(std::uint32_t seed) : lock_(Mutex()), level_(ompl::msg::getLogLevel()) {
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     ompl::RNG::setSeed(std::max<std::uint32_t>(seed, 1));
-  });
-}
+  }
+  OmplSeedScope(const OmplSeedScope&) = delete;
+  OmplSeedScope& operator=(const OmplSeedScope&) = delete;
+  ~OmplSeedScope() { ompl::msg::setLogLevel(level_); }
+
+ private:
+  static std::mutex& Mutex() {
+    static std::mutex mutex;
+    return mutex;
+  }
+  std::lock_guard<std::mutex> lock_;
+  ompl::msg::LogLevel level_;
+};
 
 }  // namespace
 
 SamplingResult RunSamplingSearch(const SamplingProblem& problem) {
-  SeedOmplOnce(problem.seed);
+  const OmplSeedScope seed_scope(problem.seed);
   SamplingResult result;
 
   auto ugv_space = std::make_shared<ob::RealVectorStateSpace>(2);
@@ -403,7 +417,12 @@ SamplingResult RunSamplingSearch(const SamplingProblem& problem) {
   const std::function<double()> best_cost = BestCostProbe(planner);
   const PlannerConfig& config = problem.config;
 
+  bool stopped = false;
   const ob::PlannerTerminationCondition ptc([&] {
+    if (ShouldStop(problem.should_stop)) {
+      stopped = true;
+      return true;
+    }
     const long n = ++iterations;
     const double now = seconds_since_start();
     if (now >= config.time_limit_s) return true;
@@ -427,6 +446,8 @@ SamplingResult RunSamplingSearch(const SamplingProblem& problem) {
   const ob::PlannerStatus status = planner->solve(ptc);
   result.iterations = iterations.load();
   result.planning_time_s = seconds_since_start();
+  result.stopped = stopped;
+  if (stopped) return result;
   const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
   if (!exact || !pdef->hasSolution()) return result;
   if (first_solution_s.load() < 0.0) first_solution_s = result.planning_time_s;

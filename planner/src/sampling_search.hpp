@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "marsupial/mission/planner_config.hpp"
+#include "marsupial/mission/stop_condition.hpp"
 
 namespace marsupial::planner {
 
@@ -37,6 +38,7 @@ struct SamplingProblem {
   std::function<Eigen::Vector2d(std::mt19937_64&)> sample_ugv;
   std::function<bool(const JointState&)> state_valid;
   std::function<bool(const JointState&, const JointState&)> motion_valid;
+  StopCondition should_stop;  ///< Ends the search early, with `stopped` set.
 };
 
 /// What the sampling planner returned.
@@ -45,8 +47,9 @@ struct SamplingResult {
   std::vector<JointState> path;
   double time_to_first_solution_s = -1.0;  ///< -1 when none was found.
   double planning_time_s = 0.0;
-  long iterations = 0;  ///< Planner iterations (termination-condition checks).
-  double cost = 0.0;    ///< Weighted UGV + UAV path length of `path`.
+  long iterations = 0;   ///< Planner iterations (termination-condition checks).
+  double cost = 0.0;     ///< Weighted UGV + UAV path length of `path`.
+  bool stopped = false;  ///< The caller's stop condition ended the search.
 };
 
 /// Runs the configured OMPL planner on `problem` and returns a simplified path.

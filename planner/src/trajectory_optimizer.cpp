@@ -198,6 +198,18 @@ Trajectory ShortcutTrajectory(const Trajectory& input,
 namespace {
 
 // One solve; `extra` (per waypoint, or empty) is added to the clearance targets there [m].
+// Ends a Ceres solve when the caller's stop condition asks.
+class StopCallback final : public ceres::IterationCallback {
+ public:
+  explicit StopCallback(const StopCondition& should_stop) : should_stop_(should_stop) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& /*summary*/) override {
+    return ShouldStop(should_stop_) ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const StopCondition& should_stop_;
+};
+
 OptimizerOutcome Solve(const Trajectory& input,
                        const maps::World& world,
                        const DrivableField& drivable,
@@ -206,7 +218,8 @@ OptimizerOutcome Solve(const Trajectory& input,
                        const OptimizerConfig& config,
                        double buffer,
                        const std::vector<double>& extra,
-                       const Trajectory* start) {
+                       const Trajectory* start,
+                       const StopCondition& should_stop) {
   OptimizerOutcome outcome;
   outcome.trajectory = input;
   const std::size_t n = input.points.size();
@@ -245,10 +258,10 @@ OptimizerOutcome Solve(const Trajectory& input,
   const auto extra_at = [&](std::size_t i) { return extra.empty() ? 0.0 : extra[i]; };
   // The face patches' radius is slack enough for the UGV: half the buffer.
   const double ugv_threshold = feasibility.ugv_clearance + feasibility.margin + 0.5 * buffer;
-  const std::vector<BodyPoint> body = BodySurfacePoints(feasibility.ugv_length,
-                                                        feasibility.ugv_width,
-                                                        feasibility.ugv_ground_gap,
-                                                        feasibility.ugv_height,
+  const std::vector<BodyPoint> body = BodySurfacePoints(feasibility.ugv_body.size.x(),
+                                                        feasibility.ugv_body.size.y(),
+                                                        feasibility.ugv_body.ground_gap,
+                                                        feasibility.ugv_body.size.z(),
                                                         feasibility.ugv_yaw,
                                                         kBodyPatch);
   const double uav_threshold = feasibility.uav_clearance + feasibility.margin + buffer;
@@ -499,12 +512,18 @@ OptimizerOutcome Solve(const Trajectory& input,
   options.minimizer_progress_to_stdout = false;
   options.logging_type = ceres::SILENT;
   options.num_threads = 1;
+  StopCallback stop_callback(should_stop);
+  options.callbacks.push_back(&stop_callback);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   outcome.iterations = static_cast<int>(summary.iterations.size());
   outcome.initial_cost = summary.initial_cost;
   outcome.final_cost = summary.final_cost;
   outcome.message = summary.BriefReport();
+  if (summary.termination_type == ceres::USER_FAILURE) {
+    outcome.message = "stopped by the caller";
+    return outcome;
+  }
   if (!summary.IsSolutionUsable()) return outcome;
 
   // Back to waypoints: UGV height from the ground, lengths within bounds, times at the limits.
@@ -542,11 +561,13 @@ OptimizerOutcome OptimizeTrajectory(const Trajectory& input,
                                     const MotionLimits& limits,
                                     const OptimizerConfig& config,
                                     const ViolationFinder& find_violations,
-                                    double buffer) {
+                                    double buffer,
+                                    const StopCondition& should_stop) {
   std::vector<double> extra;
-  OptimizerOutcome outcome =
-      Solve(input, world, drivable, feasibility, limits, config, buffer, extra, nullptr);
+  OptimizerOutcome outcome = Solve(
+      input, world, drivable, feasibility, limits, config, buffer, extra, nullptr, should_stop);
   for (int round = 0; round < kContinuationRounds && outcome.usable && find_violations; ++round) {
+    if (ShouldStop(should_stop)) break;
     const std::vector<WaypointSpan> spans = find_violations(outcome.trajectory);
     if (spans.empty()) break;
     // Aim farther around each violation (a waypoint either side of it) and solve again.
@@ -559,8 +580,16 @@ OptimizerOutcome OptimizeTrajectory(const Trajectory& input,
         extra[i] += kContinuationStep;
       }
     }
-    OptimizerOutcome next = Solve(
-        input, world, drivable, feasibility, limits, config, buffer, extra, &outcome.trajectory);
+    OptimizerOutcome next = Solve(input,
+                                  world,
+                                  drivable,
+                                  feasibility,
+                                  limits,
+                                  config,
+                                  buffer,
+                                  extra,
+                                  &outcome.trajectory,
+                                  should_stop);
     if (!next.usable) break;
     next.message += " (after " + std::to_string(round + 1) + " re-solve(s) aiming farther)";
     outcome = std::move(next);

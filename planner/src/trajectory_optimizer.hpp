@@ -11,6 +11,7 @@
 #include "marsupial/maps/world.hpp"
 #include "marsupial/mission/optimizer_config.hpp"
 #include "marsupial/mission/robot_config.hpp"
+#include "marsupial/mission/stop_condition.hpp"
 #include "marsupial/planner/feasibility.hpp"
 
 #include "drivable_field.hpp"
@@ -82,7 +83,8 @@ OptimizerOutcome OptimizeTrajectory(const Trajectory& input,
                                     const MotionLimits& limits,
                                     const OptimizerConfig& config,
                                     const ViolationFinder& find_violations = {},
-                                    double buffer = 0.1);
+                                    double buffer = 0.1,
+                                    const StopCondition& should_stop = {});
 
 /// How the trajectory is straightened before the solve.
 struct ShortcutOptions {

@@ -12,7 +12,6 @@
 #include "marsupial/mission/robot_config.hpp"
 
 #include "field_bounds.hpp"
-#include "voxel_index.hpp"
 
 namespace marsupial::planner {
 namespace {
@@ -103,7 +102,7 @@ const char* ToString(ViolationKind kind) {
   return "";
 }
 
-VerifyReport VerifyPath(const std::vector<VerifyWaypoint>& waypoints,
+VerifyReport VerifyPath(const std::vector<Waypoint>& waypoints,
                         const maps::OccupancyMap& obstacles,
                         const VerifyOptions& options,
                         const maps::DistanceField* field) {
@@ -131,20 +130,14 @@ VerifyReport VerifyPath(const std::vector<VerifyWaypoint>& waypoints,
   };
 
   // The occupied voxels the UGV body could come within the search cap of.
-  std::optional<VoxelIndex> voxels;
+  std::optional<maps::VoxelIndex> voxels;
   if (options.check_ugv) {
-    maps::Box region = maps::Box::Empty();
-    for (const VerifyWaypoint& w : waypoints) {
-      region = region.Including(w.p_WG + Eigen::Vector3d(0, 0, options.ugv_ground_gap))
-                   .Including(w.p_WG + Eigen::Vector3d(0, 0, options.ugv_body_size.z()));
-    }
-    const double reach = 0.5 * options.ugv_body_size.head<2>().norm() + kSearchCap + 0.1;
-    region.min -= Eigen::Vector3d(reach, reach, kSearchCap + 0.1);
-    region.max += Eigen::Vector3d(reach, reach, kSearchCap + 0.1);
-    voxels.emplace(obstacles, region);
+    Box pose_points = Box::Empty();
+    for (const Waypoint& w : waypoints) pose_points = pose_points.Including(w.p_WG);
+    voxels.emplace(obstacles, options.ugv_body.Reach(pose_points, kSearchCap));
   }
 
-  const auto check = [&](const VerifyWaypoint& s, double position) {
+  const auto check = [&](const Waypoint& s, double position) {
     ++report.states_checked;
     // UAV.
     {
@@ -158,18 +151,13 @@ VerifyReport VerifyPath(const std::vector<VerifyWaypoint>& waypoints,
     // UGV body box, against the voxels above the ground it stands on (the field's bound, which
     // counts every voxel, only ever says it is farther).
     if (options.check_ugv) {
-      const double height = options.ugv_body_size.z() - options.ugv_ground_gap;
-      Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-      X_WB.linear() = Eigen::AngleAxisd(s.yaw_WG, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      X_WB.translation() = s.p_WG + Eigen::Vector3d(0, 0, options.ugv_ground_gap + 0.5 * height);
-      const Eigen::Vector3d size(options.ugv_body_size.x(), options.ugv_body_size.y(), height);
+      const Eigen::Isometry3d X_WB = options.ugv_body.CheckedPose(s.p_WG, s.yaw_WG);
+      const Eigen::Vector3d half = 0.5 * options.ugv_body.CheckedSize();
       const double cap = search_cap(options.ugv_clearance, report.minimum.ugv);
-      const bool far =
-          field != nullptr && field->bounds().Contains(X_WB.translation()) &&
-          BoxClearanceBound(*field, X_WB, 0.5 * size, cap, kBoxFinestCell, slack) >= cap;
+      const bool far = field != nullptr && field->bounds().Contains(X_WB.translation()) &&
+                       BoxClearanceBound(*field, X_WB, half, cap, kBoxFinestCell, slack) >= cap;
       const double d_ugv =
-          far ? cap
-              : voxels->UprightBoxClearance(X_WB.translation(), s.yaw_WG, size, cap, s.p_WG.z());
+          far ? cap : maps::UgvBodyClearance(*voxels, options.ugv_body, s.p_WG, s.yaw_WG, cap);
       report.minimum.ugv = std::min(report.minimum.ugv, d_ugv);
       ugv.Add(d_ugv < options.ugv_clearance, position, d_ugv, s.p_WG, report.violations);
     }
@@ -216,13 +204,13 @@ VerifyReport VerifyPath(const std::vector<VerifyWaypoint>& waypoints,
 
   check(waypoints.front(), 0.0);
   for (std::size_t i = 1; i < waypoints.size(); ++i) {
-    const VerifyWaypoint& a = waypoints[i - 1];
-    const VerifyWaypoint& b = waypoints[i];
+    const Waypoint& a = waypoints[i - 1];
+    const Waypoint& b = waypoints[i];
     const double longest = std::max((b.p_WG - a.p_WG).norm(), (b.p_WA - a.p_WA).norm());
     const int steps = std::max(1, static_cast<int>(std::ceil(longest / options.step)));
     for (int k = 1; k <= steps; ++k) {
       const double t = static_cast<double>(k) / steps;
-      VerifyWaypoint s = k == steps ? b : a;
+      Waypoint s = k == steps ? b : a;
       if (k != steps) {
         s.p_WG = a.p_WG + t * (b.p_WG - a.p_WG);
         s.p_WA = a.p_WA + t * (b.p_WA - a.p_WA);

@@ -52,7 +52,7 @@ void ContactGeometry::BoxesNear(const Eigen::Vector3d& a,
     cache->min = lo.array() - kCacheSlack;
     cache->max = hi.array() + kCacheSlack;
     cache->boxes.clear();
-    maps::Box region;
+    Box region;
     region.min = cache->min;
     region.max = cache->max;
     map.ForEachOccupiedVoxel(region, [&](const Eigen::Vector3d& centre, double size) {

@@ -9,6 +9,7 @@
 
 #include <ode/ode.h>
 
+#include "marsupial/maps/ugv_body.hpp"
 #include "marsupial/maps/world.hpp"
 #include "marsupial/mission/input_error.hpp"
 #include "marsupial/sim/hanging_start.hpp"
@@ -79,21 +80,27 @@ long long RecordEvery(double rate_hz, double step_s) {
 
 }  // namespace
 
-std::string_view SimStatusName(SimStatus status) {
-  switch (status) {
-    case SimStatus::kRunning:
-      return "running";
-    case SimStatus::kCompleted:
-      return "completed";
+std::string_view SimStatusName(SimStatus status) { return EnumName(status); }
+
+namespace {
+
+// The event that ends a run with status `s`.
+SimEvent FinishEvent(SimStatus s) {
+  switch (s) {
     case SimStatus::kTimedOut:
-      return "timed_out";
+      return SimEvent::kTimedOut;
     case SimStatus::kDiverged:
-      return "diverged";
+      return SimEvent::kDiverged;
     case SimStatus::kInterrupted:
-      return "interrupted";
+      return SimEvent::kInterrupted;
+    case SimStatus::kRunning:
+    case SimStatus::kCompleted:
+      break;
   }
-  return "";
+  return SimEvent::kCompleted;
 }
+
+}  // namespace
 
 struct Simulation::Impl {
   Impl(const Model& m, const Mission& mission, SimulationOptions opts);
@@ -109,7 +116,7 @@ struct Simulation::Impl {
   void Track();
   void PollCommands();
   void CheckContacts();
-  void Emit(const std::string& event, int wp, double value, const std::string& detail = "");
+  void Emit(SimEvent event, int wp, double value, const std::string& detail = "");
   void Finish(SimStatus s, const std::string& message);
   Eigen::Vector3d Outlet() const {
     return UgvPointInWorld(ugv.p_WG, ugv.yaw, model.robot.winch.p_GO);
@@ -329,7 +336,7 @@ Simulation::Impl::Impl(const Model& m, const Mission& mission_in, SimulationOpti
   ugv_command.speed = model.robot.ugv.cruise_speed;
   ugv_command.p_WG = ugv.p_WG.head<2>();
   ugv_command.yaw = ugv.yaw;
-  Emit("start", 0, initial_length, on_platform ? "uav on the platform" : "uav airborne");
+  Emit(SimEvent::kStart, 0, initial_length, on_platform ? "uav on the platform" : "uav airborne");
 }
 
 Simulation::Impl::~Impl() {
@@ -337,10 +344,7 @@ Simulation::Impl::~Impl() {
   tether.reset();
 }
 
-void Simulation::Impl::Emit(const std::string& event,
-                            int waypoint,
-                            double value,
-                            const std::string& detail) {
+void Simulation::Impl::Emit(SimEvent event, int waypoint, double value, const std::string& detail) {
   events.push_back({t, event, waypoint, value, detail});
 }
 
@@ -349,7 +353,7 @@ void Simulation::Impl::Finish(SimStatus s, const std::string& why) {
   status = s;
   message = why;
   phase = Phase::kDone;
-  Emit(std::string(SimStatusName(s)), wp, t, why);
+  Emit(FinishEvent(s), wp, t, why);
 }
 
 void Simulation::Impl::UpdateTargets() {
@@ -375,7 +379,7 @@ void Simulation::Impl::UpdateTargets() {
   const bool short_target = target < needed;
   if (short_target) target = needed * (1.0 + model.sim.short_length_margin);
   if (raised.Update(short_target, t) == Episode::Edge::kBegin) {
-    Emit("length_raised", wp, target, "target shorter than the outlet-to-UAV distance");
+    Emit(SimEvent::kLengthRaised, wp, target, "target shorter than the outlet-to-UAV distance");
   }
   // On the platform and during take-off the tether rests at its shortest hanging length: a
   // target below it is the resting state, not a clamp.
@@ -383,7 +387,7 @@ void Simulation::Impl::UpdateTargets() {
   const bool outside = target < min_length || target > max_length;
   if (outside) target = std::clamp(target, min_length, max_length);
   if (clamped.Update(outside && !resting, t) == Episode::Edge::kBegin) {
-    Emit("length_clamped", wp, target, "target outside the winch's range");
+    Emit(SimEvent::kLengthClamped, wp, target, "target outside the winch's range");
   }
   target_length = target;
 }
@@ -405,7 +409,7 @@ void Simulation::Impl::ControlUgv(double step) {
   double z_next = GroundBelow(next.x(), next.y(), ugv.p_WG.z());
   const bool gap = std::abs(z_next - ugv.p_WG.z()) > kMaxGroundStep;
   if (ground_gap.Update(gap, t) == Episode::Edge::kBegin) {
-    Emit("ground_gap", wp, z_next - ugv.p_WG.z(), "UGV keeps its height");
+    Emit(SimEvent::kGroundGap, wp, z_next - ugv.p_WG.z(), "UGV keeps its height");
   }
   if (gap) z_next = ugv.p_WG.z();
   const double max_vz = model.robot.ugv.max_speed;
@@ -486,13 +490,13 @@ void Simulation::Impl::Track() {
     dJointDestroy(landed);
     landed = nullptr;
     phase = Phase::kTakeoff;
-    Emit("takeoff", wp, 0.0);
+    Emit(SimEvent::kTakeoff, wp, 0.0);
     return;
   }
   if (phase == Phase::kTakeoff) {
     if ((uav.p_WA - uav_command.p_WA).norm() <= model.sim.uav_tolerance) {
       phase = Phase::kTracking;
-      Emit("airborne", wp, uav.p_WA.z());
+      Emit(SimEvent::kAirborne, wp, uav.p_WA.z());
       wp_start = t;
     }
     return;
@@ -506,7 +510,7 @@ void Simulation::Impl::Track() {
   const bool live = live_uav || live_ugv || live_length;
   if (live) {
     if (at_target || t - live_start > model.sim.waypoint_timeout_s) {
-      Emit(at_target ? "live_target_reached" : "live_target_missed", wp, e_uav);
+      Emit(at_target ? SimEvent::kLiveTargetReached : SimEvent::kLiveTargetMissed, wp, e_uav);
       live_uav.reset();
       live_ugv.reset();
       live_length.reset();
@@ -515,12 +519,12 @@ void Simulation::Impl::Track() {
     return;
   }
   if (at_target) {
-    Emit("waypoint_reached", wp, e_uav);
+    Emit(SimEvent::kWaypointReached, wp, e_uav);
     ++reached;
   } else if (t - wp_start > model.sim.waypoint_timeout_s) {
     std::ostringstream s;
     s << "uav " << e_uav << " m, ugv " << e_ugv << " m, tether " << e_len << " m from target";
-    Emit("waypoint_missed", wp, e_uav, s.str());
+    Emit(SimEvent::kWaypointMissed, wp, e_uav, s.str());
     ++missed;
   } else {
     return;
@@ -533,38 +537,34 @@ void Simulation::Impl::Track() {
 void Simulation::Impl::PollCommands() {
   if (options.commands == nullptr) return;
   CommandPoll poll = options.commands->Poll();
-  for (const std::string& error : poll.errors) Emit("command_rejected", wp, 0.0, error);
+  for (const std::string& error : poll.errors) Emit(SimEvent::kCommandRejected, wp, 0.0, error);
   for (const LiveCommand& c : poll.commands) {
     if (c.p_WA) live_uav = c.p_WA;
     if (c.p_WG) live_ugv = c.p_WG;
     if (c.tether_length) live_length = c.tether_length;
     live_start = t;
-    Emit("command_received", wp, 0.0);
+    Emit(SimEvent::kCommandReceived, wp, 0.0);
   }
 }
 
 void Simulation::Impl::CheckContacts() {
-  auto edge = [&](bool now, Episode* episode, const char* what) {
+  auto edge = [&](bool now, Episode* episode, SimEvent begin, SimEvent end) {
     const Episode::Edge e = episode->Update(now, t);
-    if (e != Episode::Edge::kNone) {
-      Emit(std::string(what) + (e == Episode::Edge::kBegin ? "_contact_begin" : "_contact_end"),
-           wp,
-           0.0);
-    }
+    if (e != Episode::Edge::kNone) Emit(e == Episode::Edge::kBegin ? begin : end, wp, 0.0);
   };
-  edge(tether->contact_count() > 0, &tether_contact, "tether");
+  edge(tether->contact_count() > 0,
+       &tether_contact,
+       SimEvent::kTetherContactBegin,
+       SimEvent::kTetherContactEnd);
   if (model.world == nullptr) return;
   const maps::CollisionChecker& collision = model.world->collision;
   const bool uav_hit =
       collision.Sphere(uav.p_WA, model.robot.uav.radius, kObstacleQueryRange).collides;
-  edge(uav_hit, &uav_contact, "uav");
-  const Eigen::Vector3d size = model.robot.ugv.body_size;
-  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-  X_WB.linear() = Eigen::AngleAxisd(ugv.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  // The body box stands on the ground with a small gap so it does not touch the floor itself.
-  X_WB.translation() = ugv.p_WG + Eigen::Vector3d(0.0, 0.0, 0.5 * size.z() + 0.05);
-  const bool ugv_hit = collision.Box(X_WB, size, kObstacleQueryRange).collides;
-  edge(ugv_hit, &ugv_contact, "ugv");
+  edge(uav_hit, &uav_contact, SimEvent::kUavContactBegin, SimEvent::kUavContactEnd);
+  const bool ugv_hit =
+      maps::UgvBodyClearance(
+          model.world->voxels, maps::UgvBody::Of(model.robot.ugv), ugv.p_WG, ugv.yaw, 0.01) <= 0.0;
+  edge(ugv_hit, &ugv_contact, SimEvent::kUgvContactBegin, SimEvent::kUgvContactEnd);
 }
 
 void Simulation::Impl::Step() {

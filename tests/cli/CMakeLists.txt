@@ -29,3 +29,15 @@ marsupial_test(cli_run_command_test
   DEPS nlohmann_json::nlohmann_json
   LABEL unit)
 add_dependencies(cli_run_command_test marsupial)
+
+marsupial_test(cli_plan_command_test
+  SOURCES plan_command_test.cpp
+  DEPS nlohmann_json::nlohmann_json
+  LABEL long)
+add_dependencies(cli_plan_command_test marsupial)
+
+marsupial_test(cli_world_consistency_test
+  SOURCES world_consistency_test.cpp
+  DEPS marsupial::maps marsupial::mission nlohmann_json::nlohmann_json
+  LABEL unit)
+add_dependencies(cli_world_consistency_test marsupial)

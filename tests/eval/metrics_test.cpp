@@ -64,9 +64,9 @@ Scene MakeScene() {
       r.tether.push_back(frame);
     }
   }
-  r.events = {{.t = 0.0, .kind = "start", .waypoint = 0, .detail = ""},
-              {.t = 10.0, .kind = "waypoint_reached", .waypoint = 0, .detail = ""},
-              {.t = 20.0, .kind = "waypoint_reached", .waypoint = 1, .detail = ""}};
+  r.events = {{.t = 0.0, .kind = sim::SimEvent::kStart, .waypoint = 0, .detail = ""},
+              {.t = 10.0, .kind = sim::SimEvent::kWaypointReached, .waypoint = 0, .detail = ""},
+              {.t = 20.0, .kind = sim::SimEvent::kWaypointReached, .waypoint = 1, .detail = ""}};
   return scene;
 }
 
@@ -120,7 +120,7 @@ TEST(ComputeMetrics, MeasuresTheTetherShapeAndTension) {
 
 TEST(ComputeMetrics, AMissedWaypointIsNotATarget) {
   Scene scene = MakeScene();
-  scene.recording.events[2].kind = "waypoint_missed";
+  scene.recording.events[2].kind = sim::SimEvent::kWaypointMissed;
   const Metrics m = ComputeMetrics(scene.recording, scene.setup, nullptr, NAN);
   EXPECT_EQ(m.paper.targets_reached, 1);
   EXPECT_FALSE(m.plan.waypoints[1].reached);

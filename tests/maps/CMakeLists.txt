@@ -1,6 +1,5 @@
 find_package(octomap REQUIRED)
 
-marsupial_test(maps_box_test SOURCES box_test.cpp DEPS marsupial::maps)
 marsupial_test(maps_octree_file_test SOURCES octree_file_test.cpp DEPS marsupial::maps octomap)
 marsupial_test(maps_occupancy_map_test SOURCES occupancy_map_test.cpp DEPS marsupial::maps)
 marsupial_test(maps_distance_field_test SOURCES distance_field_test.cpp DEPS marsupial::maps)
@@ -8,3 +7,5 @@ marsupial_test(maps_drivable_ground_test SOURCES drivable_ground_test.cpp DEPS m
 marsupial_test(maps_clearance_test SOURCES clearance_test.cpp DEPS marsupial::maps)
 marsupial_test(maps_world_test SOURCES world_test.cpp DEPS marsupial::maps)
 marsupial_test(maps_builtin_worlds_test SOURCES builtin_worlds_test.cpp DEPS marsupial::maps)
+marsupial_test(maps_voxel_index_test SOURCES voxel_index_test.cpp DEPS marsupial::maps)
+marsupial_test(maps_ugv_body_test SOURCES ugv_body_test.cpp DEPS marsupial::maps)

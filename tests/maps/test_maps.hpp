@@ -9,8 +9,8 @@
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
-#include "marsupial/maps/box.hpp"
 #include "marsupial/maps/occupancy_map.hpp"
+#include "marsupial/mission/box.hpp"
 
 namespace marsupial::maps::test {
 

@@ -78,7 +78,7 @@ TEST(ReferenceQueries, StartAndGoalValues) {
   const GoalConfig goal =
       LoadReferenceGoal(kScenarios / "teatro_wall_goals.yaml", "teatro_wall_pos_final_1");
   EXPECT_EQ(goal.p_WA, Eigen::Vector3d(-6.5, 5.1, 3.4));
-  const Box3 box = LoadReferenceWorkspace(kScenarios / "stage_4_workspace.yaml");
+  const Box box = LoadReferenceWorkspace(kScenarios / "stage_4_workspace.yaml");
   EXPECT_EQ(box.max.z(), 10.0);
 }
 

@@ -18,14 +18,14 @@ target_include_directories(planner_trajectory_optimizer_test PRIVATE
 marsupial_test(planner_plan_test SOURCES plan_test.cpp DEPS marsupial::planner LABEL unit)
 
 # Runs the marsupial executable twice.
-marsupial_test(planner_determinism_test SOURCES determinism_test.cpp LABEL long)
+marsupial_test(planner_determinism_test
+  SOURCES determinism_test.cpp
+  DEPS marsupial::planner marsupial::pipeline marsupial::eval
+  LABEL long)
 if(TARGET marsupial)
   add_dependencies(planner_determinism_test marsupial)
 endif()
 
-marsupial_test(planner_voxel_index_test SOURCES voxel_index_test.cpp DEPS marsupial::planner
-               LABEL unit)
-target_include_directories(planner_voxel_index_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 
 marsupial_test(planner_verify_test SOURCES verify_test.cpp DEPS marsupial::planner LABEL unit)
 

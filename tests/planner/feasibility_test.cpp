@@ -33,7 +33,7 @@ maps::World RoomCorner() {
     }
   }
   occupied.insert(occupied.end(), obstacles.begin(), obstacles.end());
-  const maps::Box workspace{Eigen::Vector3d(-3, -3, 0), Eigen::Vector3d(3, 3, 3)};
+  const Box workspace{Eigen::Vector3d(-3, -3, 0), Eigen::Vector3d(3, 3, 3)};
   return maps::MakeWorld(maps::OccupancyMap::FromVoxels(0.05, occupied),
                          maps::OccupancyMap::FromVoxels(0.05, obstacles),
                          maps::OccupancyMap::FromVoxels(0.05, floor),
@@ -88,7 +88,7 @@ maps::World FloorOverLowerLayer(bool raised) {
   }
   std::vector<Eigen::Vector3d> occupied = floor;
   occupied.insert(occupied.end(), obstacles.begin(), obstacles.end());
-  const maps::Box workspace{Eigen::Vector3d(-2, -2, 0), Eigen::Vector3d(2, 2, 3)};
+  const Box workspace{Eigen::Vector3d(-2, -2, 0), Eigen::Vector3d(2, 2, 3)};
   return maps::MakeWorld(maps::OccupancyMap::FromVoxels(0.05, occupied),
                          maps::OccupancyMap::FromVoxels(0.05, obstacles),
                          maps::OccupancyMap::FromVoxels(0.05, floor),
@@ -100,7 +100,7 @@ maps::World FloorOverLowerLayer(bool raised) {
 TEST(FeasibilityChecker, UgvBodyIgnoresTheLayersUnderItsFloorButNotWhatRisesAboveIt) {
   const Eigen::Vector3d p_WG(0.0, 0.0, 0.0);
   const Eigen::Vector3d p_WA(0.0, 0.0, 2.0);
-  const std::vector<VerifyWaypoint> waypoint = {{p_WG, 0.0, p_WA, 1.0}};
+  const std::vector<Waypoint> waypoint = {{p_WG, 0.0, p_WA, 1.0}};
   VerifyOptions verify;
   verify.uav_clearance = 0.0;
   verify.tether_clearance = 0.0;

@@ -27,7 +27,7 @@ maps::World WallWorld(double wall_height = 1.2) {
       }
     }
   }
-  const maps::Box workspace{Eigen::Vector3d(-6, -4, 0), Eigen::Vector3d(6, 4, 5)};
+  const Box workspace{Eigen::Vector3d(-6, -4, 0), Eigen::Vector3d(6, 4, 5)};
   std::vector<Eigen::Vector3d> obstacles;
   for (const auto& p : occupied) {
     if (p.z() > 0.0) obstacles.push_back(p);
@@ -61,7 +61,7 @@ TEST(Plan, CrossesAWallWithTheUavAndTheTetherAndPassesTheExactCheck) {
     EXPECT_LT(r.waypoints[i].p_WG.x(), 0.0);  // the UGV stays on its side of the wall
   }
   // An independent check with the exact voxels finds nothing.
-  std::vector<VerifyWaypoint> path;
+  std::vector<Waypoint> path;
   for (const PlannedWaypoint& w : r.waypoints)
     path.push_back({w.p_WG, w.yaw_WG, w.p_WA, w.tether_length});
   const VerifyReport report =
@@ -132,7 +132,7 @@ maps::World PillarWorld() {
       }
     }
   }
-  const maps::Box workspace{Eigen::Vector3d(-6, -4, 0), Eigen::Vector3d(6, 4, 5)};
+  const Box workspace{Eigen::Vector3d(-6, -4, 0), Eigen::Vector3d(6, 4, 5)};
   return maps::MakeWorld(maps::OccupancyMap::FromVoxels(0.1, occupied),
                          maps::OccupancyMap::FromVoxels(0.1, obstacles),
                          maps::OccupancyMap::FromVoxels(0.1, floor),

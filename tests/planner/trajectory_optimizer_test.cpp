@@ -29,7 +29,7 @@ maps::World PillarWorld() {
       }
     }
   }
-  const maps::Box workspace{Eigen::Vector3d(-4, -4, 0), Eigen::Vector3d(4, 4, 4)};
+  const Box workspace{Eigen::Vector3d(-4, -4, 0), Eigen::Vector3d(4, 4, 4)};
   return maps::MakeWorld(maps::OccupancyMap::FromVoxels(0.1, occupied),
                          maps::OccupancyMap::FromVoxels(0.1, obstacles),
                          maps::OccupancyMap::FromVoxels(0.1, floor),

@@ -22,7 +22,7 @@ maps::OccupancyMap WallAndBeam() {
   return maps::OccupancyMap::FromVoxels(0.05, voxels);
 }
 
-std::vector<VerifyWaypoint> Path() {
+std::vector<Waypoint> Path() {
   return {{Eigen::Vector3d(-1.5, 0, 0), 0.0, Eigen::Vector3d(-1.5, 0, 1.6), 0.5},
           {Eigen::Vector3d(-0.5, 0, 0), 0.0, Eigen::Vector3d(-0.2, 0.5, 1.8), 0.9},
           {Eigen::Vector3d(0.2, 0, 0), 0.0, Eigen::Vector3d(0.45, 0.0, 1.5), 0.6}};
@@ -37,7 +37,7 @@ TEST(VerifyPath, FindsTheUgvAndUavTooCloseToTheWall) {
   EXPECT_NEAR(report.minimum.uav, 0.55, 1e-9);
   EXPECT_TRUE(report.ok()) << report.violations.front().reason;
 
-  std::vector<VerifyWaypoint> closer = Path();
+  std::vector<Waypoint> closer = Path();
   closer.back().p_WG.x() = 0.4;  // front at 0.8: 0.2 m from the wall
   const VerifyReport bad = VerifyPath(closer, map, VerifyOptions{});
   ASSERT_FALSE(bad.ok());
@@ -51,7 +51,7 @@ TEST(VerifyPath, TheDistanceFieldOnlySavesTime) {
   const maps::DistanceField field =
       maps::DistanceField::Build(map, {Eigen::Vector3d(-3, -3, -0.5), Eigen::Vector3d(3, 3, 3.5)});
   for (const double end_x : {0.2, 0.4, 0.55}) {
-    std::vector<VerifyWaypoint> path = Path();
+    std::vector<Waypoint> path = Path();
     path.back().p_WG.x() = end_x;
     path.back().p_WA.x() = end_x + 0.3;
     const VerifyReport plain = VerifyPath(path, map, VerifyOptions{});

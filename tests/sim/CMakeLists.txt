@@ -25,7 +25,7 @@ marsupial_test(sim_hanging_start_test
 
 marsupial_test(sim_simulation_test
   SOURCES simulation_test.cpp
-  DEPS marsupial::sim
+  DEPS marsupial::sim marsupial::eval
   LABEL unit)
 
 # The paper's scenarios and the theatre mission (needs ../shared/data): the `long` test flies
@@ -33,7 +33,7 @@ marsupial_test(sim_simulation_test
 # CPU): `ctest --preset dev -L acceptance`.
 marsupial_test(sim_missions_test
   SOURCES missions_test.cpp
-  DEPS marsupial::sim
+  DEPS marsupial::sim marsupial::eval
   LABEL long
   TIMEOUT 1200)
 add_test(NAME sim_missions_full_test COMMAND sim_missions_test)

@@ -73,7 +73,7 @@ TEST(ExactTetherContacts, TetherSlidingAroundAVoxelColumnFollowsTheCapstanEquati
       for (int iz = -4; iz < 4; ++iz) voxels.emplace_back(x, y, (iz + 0.5) * resolution);
     }
   }
-  maps::Box workspace;
+  Box workspace;
   workspace.min = Vector3d(-1.0, -1.0, -0.5);
   workspace.max = Vector3d(3.0, 1.0, 0.5);
   const maps::World world = maps::MakeWorld(

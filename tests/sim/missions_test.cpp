@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "marsupial/eval/csv_recorder.hpp"
 #include "marsupial/maps/world.hpp"
 #include "marsupial/mission/input_error.hpp"
 #include "marsupial/mission/mission_io.hpp"
@@ -90,7 +91,7 @@ RunResult Simulate(const Mission& mission,
   sim.backend = backend;
   const Model model = MakeModel(RobotConfig{}, TetherConfig{}, sim, world);
   std::ostringstream uav, ugv, events, tether;
-  CsvRecorder recorder(uav, ugv, events, tether);
+  eval::CsvRecorder recorder(uav, ugv, events, tether);
   RunResult run;
   run.summary = marsupial::sim::Simulate(model, mission, {}, &recorder);
   run.uav = Positions(uav.str());
@@ -162,7 +163,7 @@ TEST_P(TheatreTest, FirstWaypointsOfTheTheatreMissionRunToTheEnd) {
   Mission mission = LoadMission(mission_path);
   mission.waypoints.resize(WaypointsToFly(backend, 100, 6));
   const int n = static_cast<int>(mission.waypoints.size());
-  maps::Box box = maps::Box::Empty();
+  Box box = Box::Empty();
   for (const Waypoint& w : mission.waypoints) box = box.Including(w.p_WG).Including(w.p_WA);
   const maps::World world = maps::LoadWorld(map_path, box.Inflated(2.0));
   const RunResult run = Simulate(mission, mode, backend, &world);

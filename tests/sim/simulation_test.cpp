@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "marsupial/eval/csv_recorder.hpp"
 #include "marsupial/mission/input_error.hpp"
 #include "marsupial/sim/exact_chain.hpp"
 #include "marsupial/sim/live_command.hpp"
@@ -43,7 +44,7 @@ struct Texts {
 
 Texts RunRecorded(const Model& model, const Mission& mission, SimulationOptions options = {}) {
   std::ostringstream uav, ugv, events, tether;
-  CsvRecorder recorder(uav, ugv, events, tether);
+  eval::CsvRecorder recorder(uav, ugv, events, tether);
   Texts t;
   t.summary = Simulate(model, mission, std::move(options), &recorder);
   t.uav = uav.str();

@@ -33,10 +33,13 @@ struct Evaluation {
   RunOutcome outcome;
 };
 
-/// Reads the run folder `dir`, computes every metric (on `world`, or the world its config.yaml
-/// names when null), and writes metrics.json and report.html into it. Throws InputError for a
-/// missing or malformed file.
-Evaluation EvaluateRunFolder(const std::filesystem::path& dir, const maps::World* world = nullptr);
+/// Computes every metric of a read run folder on `world` (the world its config.yaml names, as
+/// pipeline::LoadWorld builds it; null for a run without a map) and writes metrics.json and
+/// report.html into the folder.
+Evaluation EvaluateRun(const RunFolder& run, const maps::World* world);
+
+/// The same after reading the run folder `dir`. Throws InputError for a missing or malformed file.
+Evaluation EvaluateRunFolder(const std::filesystem::path& dir, const maps::World* world);
 
 /// Writes report.html for a run that failed before its simulation could be evaluated.
 void WriteFailureReport(const std::filesystem::path& dir, const RunOutcome& outcome);

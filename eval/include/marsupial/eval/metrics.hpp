@@ -11,6 +11,8 @@
 
 #include "marsupial/eval/recording.hpp"
 #include "marsupial/eval/statistics.hpp"
+#include "marsupial/maps/ugv_body.hpp"
+#include "marsupial/mission/mission.hpp"
 
 namespace marsupial::maps {
 struct World;
@@ -18,20 +20,12 @@ struct World;
 
 namespace marsupial::eval {
 
-/// One waypoint of the mission the run executed (planned or given).
-struct PlannedWaypoint {
-  Eigen::Vector3d p_WG = Eigen::Vector3d::Zero();  ///< UGV pose point [m].
-  double yaw_WG = 0.0;                             ///< UGV heading [rad].
-  Eigen::Vector3d p_WA = Eigen::Vector3d::Zero();  ///< UAV position [m].
-  double tether_length = 0.0;                      ///< Planned length [m].
-};
-
 /// What the evaluation needs besides the recording.
 struct EvaluationSetup {
-  std::vector<PlannedWaypoint> waypoints;
+  std::vector<Waypoint> waypoints;  ///< The mission the run executed (planned or given).
   Eigen::Vector3d p_GO = Eigen::Vector3d(0.0, 0.0, 1.25);  ///< Winch outlet in the UGV frame [m].
-  Eigen::Vector3d ugv_body_size = Eigen::Vector3d(0.8, 0.6, 1.1);  ///< UGV body box [m].
-  double weight_per_length = 0.654;                                ///< Tether weight [N/m].
+  maps::UgvBody ugv_body{};                                ///< The checked UGV body.
+  double weight_per_length = 0.654;                        ///< Tether weight [N/m].
   /// Flat ground the tether may rest on [m] (flat-ground runs); none on maps.
   std::optional<double> ground_z;
   double outlet_exclusion =

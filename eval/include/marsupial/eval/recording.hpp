@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include "marsupial/sim/sim_event.hpp"
+
 namespace marsupial::eval {
 
 /// One row of uav.csv.
@@ -48,8 +50,8 @@ struct TetherFrame {
 
 /// One row of events.csv.
 struct Event {
-  double t = 0.0;        ///< Simulated time [s].
-  std::string kind{};    ///< e.g. waypoint_reached, waypoint_missed, contact, clamp, warning.
+  double t = 0.0;  ///< Simulated time [s].
+  sim::SimEvent kind = sim::SimEvent::kStart;
   int waypoint = -1;     ///< The waypoint concerned, -1 when none.
   std::string detail{};  ///< Free text.
 };

@@ -10,12 +10,10 @@
 
 #include <Eigen/Core>
 
-#include "marsupial/maps/box.hpp"
+#include "marsupial/mission/box.hpp"
+#include "marsupial/mission/unknown_space.hpp"
 
 namespace marsupial::maps {
-
-/// How never-observed space is treated by IsOccupied and by distance fields.
-enum class UnknownSpace { kFree, kOccupied };
 
 /// How a map is read and queried.
 struct MapOptions {

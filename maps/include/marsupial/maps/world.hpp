@@ -4,11 +4,12 @@
 #include <filesystem>
 #include <optional>
 
-#include "marsupial/maps/box.hpp"
 #include "marsupial/maps/clearance.hpp"
 #include "marsupial/maps/distance_field.hpp"
 #include "marsupial/maps/drivable_ground.hpp"
 #include "marsupial/maps/occupancy_map.hpp"
+#include "marsupial/maps/voxel_index.hpp"
+#include "marsupial/mission/box.hpp"
 
 namespace marsupial::maps {
 
@@ -31,6 +32,10 @@ struct World {
   Ground ground;               ///< Where the UGV may drive.
   Box workspace;               ///< Where the robots may go [m].
   CollisionChecker collision;  ///< Exact shape queries against `obstacles`.
+  /// The voxels of `obstacles` within kVoxelMargin of the workspace, for exact body distances.
+  VoxelIndex voxels;
+
+  static constexpr double kVoxelMargin = 2.0;  ///< [m].
 };
 
 /// Loads `map_path` and, beside it, `<stem>_obstacles.bt` and `<stem>_traversability.bt` when they

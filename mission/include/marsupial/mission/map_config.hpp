@@ -1,25 +1,13 @@
 // MapConfig: which map a scenario runs on and how unknown space counts.
 #pragma once
 
-#include <array>
 #include <string>
 #include <string_view>
-#include <utility>
 
 #include "marsupial/mission/enum_names.hpp"
+#include "marsupial/mission/unknown_space.hpp"
 
 namespace marsupial {
-
-/// How cells never observed by the map's sensor count for planning and checking.
-enum class UnknownSpace { kFree, kOccupied };
-
-template <>
-struct EnumNames<UnknownSpace> {
-  static constexpr std::array<std::pair<UnknownSpace, std::string_view>, 2> kNames{{
-      {UnknownSpace::kFree, "free"},
-      {UnknownSpace::kOccupied, "occupied"},
-  }};
-};
 
 /// The map of a scenario. Relative file paths are resolved against the scenario file's folder
 /// when it is read.

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "marsupial/mission/box3.hpp"
+#include "marsupial/mission/box.hpp"
 #include "marsupial/mission/goal_config.hpp"
 #include "marsupial/mission/start_config.hpp"
 
@@ -22,6 +22,6 @@ StartConfig LoadReferenceStart(const std::filesystem::path& path, const std::str
 GoalConfig LoadReferenceGoal(const std::filesystem::path& path, const std::string& key);
 
 /// A workspace file: `ws_{x,y,z}_{min,max}`.
-Box3 LoadReferenceWorkspace(const std::filesystem::path& path);
+Box LoadReferenceWorkspace(const std::filesystem::path& path);
 
 }  // namespace marsupial

@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "marsupial/mission/box3.hpp"
+#include "marsupial/mission/box.hpp"
 #include "marsupial/mission/goal_config.hpp"
 #include "marsupial/mission/map_config.hpp"
 #include "marsupial/mission/optimizer_config.hpp"
@@ -18,7 +18,9 @@ namespace marsupial {
 /// A scenario: map, workspace, start, goal, robots, tether, planner, optimiser, simulator, seed.
 struct Scenario {
   MapConfig map{};
-  Box3 workspace{};  ///< Where the UAV may fly and the planner samples [m].
+  /// Where the UAV may fly and the planner samples [m].
+  Box workspace{.min = Eigen::Vector3d(-10.0, -10.0, 0.0),
+                .max = Eigen::Vector3d(10.0, 10.0, 10.0)};
   StartConfig start{};
   GoalConfig goal{};
   RobotConfig robot{};

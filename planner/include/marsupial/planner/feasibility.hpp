@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "marsupial/maps/ugv_body.hpp"
 #include "marsupial/maps/world.hpp"
 #include "marsupial/mission/planner_config.hpp"
 #include "marsupial/mission/robot_config.hpp"
@@ -60,16 +61,12 @@ struct FeasibilityOptions {
   double tether_sample_spacing = 0.05;
   double motion_resolution = 0.05;  ///< Spacing of checked states along a motion [m], > 0.
   double length_tolerance = 0.005;  ///< Precision of the tether length search [m], > 0.
-  /// UGV body: a box of length x width about its pose point, held at heading `ugv_yaw` along
-  /// the whole plan (the UGV is holonomic), from `ugv_ground_gap` above the ground (steps lower
-  /// than it are driven over) to `ugv_height` [m, rad]. `ugv_radius` (the footprint's
-  /// circumradius) is what the optimiser keeps around the body's axis.
-  double ugv_length = 0.8;
-  double ugv_width = 0.6;
+  /// UGV body (maps::UgvBody), held at heading `ugv_yaw` [rad] along the whole plan (the UGV
+  /// is holonomic). `ugv_radius` (the footprint's circumradius) is what the optimiser keeps
+  /// around the body's axis [m].
+  maps::UgvBody ugv_body{};
   double ugv_yaw = 0.0;
   double ugv_radius = 0.5;
-  double ugv_height = 1.1;
-  double ugv_ground_gap = 0.1;
   Eigen::Vector3d p_GO = Eigen::Vector3d(0.0, 0.0, 1.25);  ///< Outlet in the UGV frame [m].
 };
 
@@ -87,9 +84,8 @@ class FeasibilityChecker {
   /// Ground height under the UGV at (x, y) [m]; `near_z` picks the level nearest below it.
   std::optional<double> GroundHeight(const Eigen::Vector2d& xy,
                                      std::optional<double> near_z = std::nullopt) const;
-  /// UGV body clearance [m]: the distance from the body box (at ugv_yaw, from ugv_ground_gap to
-  /// ugv_height above the ground at p_WG) to the obstacle voxels whose top is above that ground
-  /// (the floor the UGV stands on and the layers under it are no obstacle). The field's bound,
+  /// UGV body clearance [m]: the distance from the checked body (maps::UgvBody, at ugv_yaw) at
+  /// p_WG to the obstacle voxels whose top is above the ground it stands on. The field's bound,
   /// refined to about 4 cm cells, less the margin where it reaches `needed` plus the margin,
   /// else the exact distance to those voxels (which needs no margin); at least `needed` when the
   /// body keeps it, else a value below it. The first form takes the required clearance.

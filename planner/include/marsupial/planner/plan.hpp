@@ -8,6 +8,7 @@
 
 #include "marsupial/maps/world.hpp"
 #include "marsupial/mission/scenario.hpp"
+#include "marsupial/mission/stop_condition.hpp"
 #include "marsupial/planner/feasibility.hpp"
 #include "marsupial/planner/verify.hpp"
 
@@ -24,6 +25,7 @@ enum class PlanStatus {
   kGoalUnreachable,        ///< No valid joint state (UGV position, tether) has the UAV at the goal.
   kNoSolution,             ///< No path found within the time limit.
   kVerificationFailed,     ///< A path was found but fails the exact check.
+  kInterrupted,            ///< The caller's stop condition ended it.
 };
 
 /// "solved", "start_not_drivable", ...
@@ -70,11 +72,22 @@ struct PlanResult {
   double unknown_fraction = 0.0;     ///< Share of checked UAV states in unknown space.
 };
 
+/// How a plan is run, beside its scenario.
+struct PlanOptions {
+  /// Polled during the search and the optimisation; when it asks, Plan returns kInterrupted
+  /// (within about a planner iteration or an optimiser step).
+  StopCondition should_stop;
+};
+
 /// Plans the scenario's query on `world` (built for the scenario's map and workspace): checks
 /// the start and the goal, searches with the configured OMPL planner, densifies and optimises
 /// the path, and verifies it against the exact voxels. Expected failures come back as a status
-/// with a reason. Precondition: scenario.Validate() passed.
-PlanResult Plan(const Scenario& scenario, const maps::World& world);
+/// with a reason. The result depends only on the scenario (its seed included) and the world, in
+/// any process and after any other plan (PRM* aside: it grows its roadmap on a second thread).
+/// Precondition: scenario.Validate() passed.
+PlanResult Plan(const Scenario& scenario,
+                const maps::World& world,
+                const PlanOptions& options = {});
 
 /// The exact-check options a scenario implies (clearances, body, outlet, tether weight).
 VerifyOptions MakeVerifyOptions(const Scenario& scenario);

@@ -10,17 +10,11 @@
 #include "marsupial/maps/clearance.hpp"
 #include "marsupial/maps/distance_field.hpp"
 #include "marsupial/maps/occupancy_map.hpp"
+#include "marsupial/maps/ugv_body.hpp"
+#include "marsupial/mission/mission.hpp"
 #include "marsupial/planner/feasibility.hpp"
 
 namespace marsupial::planner {
-
-/// One waypoint of the path to check.
-struct VerifyWaypoint {
-  Eigen::Vector3d p_WG = Eigen::Vector3d::Zero();  ///< UGV pose point on the ground [m].
-  double yaw_WG = 0.0;                             ///< UGV heading [rad].
-  Eigen::Vector3d p_WA = Eigen::Vector3d::Zero();  ///< UAV [m].
-  double tether_length = 0.0;                      ///< [m].
-};
 
 /// What is required and how densely it is checked.
 struct VerifyOptions {
@@ -28,8 +22,7 @@ struct VerifyOptions {
   double uav_clearance = 0.4;     ///< [m].
   double tether_clearance = 0.2;  ///< [m].
   bool check_ugv = true;          ///< Check the UGV body box.
-  Eigen::Vector3d ugv_body_size = Eigen::Vector3d(0.8, 0.6, 1.1);  ///< L x W x H [m].
-  double ugv_ground_gap = 0.1;  ///< The body box starts this far above the pose point [m].
+  maps::UgvBody ugv_body{};       ///< The checked UGV body.
   Eigen::Vector3d p_GO = Eigen::Vector3d(0.0, 0.0, 1.25);  ///< Outlet in the UGV frame [m].
   double weight_per_length = 0.654;                        ///< [N/m].
   double step = 0.05;           ///< States interpolated at most this far apart [m], > 0.
@@ -73,7 +66,7 @@ struct VerifyReport {
 /// the same obstacles, when given, only saves time: its exact node distances bound the true ones,
 /// so states it proves farther than the smallest clearance so far are not searched; the report is
 /// the same. Precondition: waypoints not empty.
-VerifyReport VerifyPath(const std::vector<VerifyWaypoint>& waypoints,
+VerifyReport VerifyPath(const std::vector<Waypoint>& waypoints,
                         const maps::OccupancyMap& obstacles,
                         const VerifyOptions& options,
                         const maps::DistanceField* field = nullptr);

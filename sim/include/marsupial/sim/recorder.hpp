@@ -1,13 +1,13 @@
-// Recorder: where a simulation streams its rows (UAV, UGV, events, tether), and the CSV writer.
+// Recorder: where a simulation streams its rows (UAV, UGV, events, tether).
 #pragma once
 
-#include <chrono>
-#include <ostream>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+
+#include "marsupial/sim/sim_event.hpp"
 
 namespace marsupial::sim {
 
@@ -47,7 +47,7 @@ struct UgvRow {
 /// One row of events.csv.
 struct EventRow {
   double t = 0.0;
-  std::string event;   ///< See docs/formats.md for the names.
+  SimEvent event = SimEvent::kStart;
   int waypoint = -1;   ///< Waypoint concerned, -1 for none.
   double value = 0.0;  ///< A number the event carries (a distance, a length) or 0.
   std::string detail;  ///< Free text, no commas or newlines.
@@ -72,32 +72,5 @@ class Recorder {
   /// Pushes buffered rows out.
   virtual void Flush() = 0;
 };
-
-/// Writes uav.csv, ugv.csv, events.csv and tether.csv (columns in docs/formats.md) to four
-/// streams, whole rows only, flushed at least once per second of wall time and by Flush().
-class CsvRecorder final : public Recorder {
- public:
-  CsvRecorder(std::ostream& uav, std::ostream& ugv, std::ostream& events, std::ostream& tether);
-  void Uav(const UavRow& row) override;
-  void Ugv(const UgvRow& row) override;
-  void Event(const EventRow& row) override;
-  void Tether(double t, const std::vector<TetherJointRow>& joints) override;
-  void Flush() override;
-
- private:
-  void Write(std::ostream& out, const std::string& row);
-  std::ostream* uav_;
-  std::ostream* ugv_;
-  std::ostream* events_;
-  std::ostream* tether_;
-  std::string buffer_;
-  std::chrono::steady_clock::time_point last_flush_;
-};
-
-/// The header lines (with newline) of the four files.
-extern const char* const kUavCsvHeader;
-extern const char* const kUgvCsvHeader;
-extern const char* const kEventsCsvHeader;
-extern const char* const kTetherCsvHeader;
 
 }  // namespace marsupial::sim

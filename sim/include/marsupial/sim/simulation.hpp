@@ -15,14 +15,9 @@
 #include "marsupial/sim/live_command.hpp"
 #include "marsupial/sim/model.hpp"
 #include "marsupial/sim/recorder.hpp"
+#include "marsupial/sim/sim_status.hpp"
 
 namespace marsupial::sim {
-
-/// How a run ended (kRunning while it goes on).
-enum class SimStatus { kRunning, kCompleted, kTimedOut, kDiverged, kInterrupted };
-
-/// "running", "completed", "timed_out", "diverged", "interrupted".
-std::string_view SimStatusName(SimStatus status);
 
 /// What a run did.
 struct SimSummary {

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-namespace marsupial::maps {
+namespace marsupial {
 
 /// An axis-aligned box [min, max] in the world frame [m]; empty when any max < min.
 struct Box {
@@ -26,11 +26,21 @@ struct Box {
   Box Intersection(const Box& other) const;
   /// The point of the box nearest to `p`.
   Eigen::Vector3d Clamp(const Eigen::Vector3d& p) const;
+  /// A region of a file (a workspace): throws InputError naming "min" or "max" unless every
+  /// coordinate is finite and min < max on every axis.
+  void Validate() const;
   /// Throws InputError (field `name`) unless all corners are finite and min <= max.
-  void Validate(const std::string& name = "box") const;
+  void Validate(const std::string& name) const;
+  bool operator==(const Box&) const = default;
 
   /// The empty box, the identity of Including.
   static Box Empty();
 };
 
-}  // namespace marsupial::maps
+template <class V>
+void VisitFields(Box& c, V&& v) {
+  v("min", c.min);
+  v("max", c.max);
+}
+
+}  // namespace marsupial

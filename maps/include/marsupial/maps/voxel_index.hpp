@@ -7,10 +7,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "marsupial/maps/box.hpp"
 #include "marsupial/maps/occupancy_map.hpp"
+#include "marsupial/mission/box.hpp"
 
-namespace marsupial::planner {
+namespace marsupial::maps {
 
 /// Exact distances from upright boxes (a rectangle of any heading swept over a height interval,
 /// as the UGV body) to the occupied finest voxels of a map inside a region. The squared distance
@@ -20,7 +20,7 @@ namespace marsupial::planner {
 class VoxelIndex {
  public:
   /// Collects the occupied voxels of `map` meeting `region` into buckets `bucket` [m] wide.
-  VoxelIndex(const maps::OccupancyMap& map, const maps::Box& region, double bucket = 0.5);
+  VoxelIndex(const OccupancyMap& map, const Box& region, double bucket = 0.5);
 
   /// Distance [m] from the box of edge lengths `size` centred at `centre` with heading `yaw`
   /// about z (its faces upright) to the nearest collected voxel, 0 when they overlap; `cap`
@@ -51,4 +51,4 @@ class VoxelIndex {
   std::size_t count_ = 0;
 };
 
-}  // namespace marsupial::planner
+}  // namespace marsupial::maps

@@ -1,13 +1,14 @@
 // Tests of Box: containment, growth, clamping and validation.
-#include "marsupial/maps/box.hpp"
+#include "marsupial/mission/box.hpp"
 
+#include <cmath>
 #include <limits>
 
 #include <gtest/gtest.h>
 
 #include "marsupial/mission/input_error.hpp"
 
-namespace marsupial::maps {
+namespace marsupial {
 namespace {
 
 TEST(Box, ContainsItsBoundaryButNotBeyond) {
@@ -48,5 +49,28 @@ TEST(Box, ValidateRejectsInvertedAndNonFiniteBoxes) {
   }
 }
 
+TEST(BoxWorkspace, ContainsIncludesTheFaces) {
+  const Box box{.min = {0, 0, 0}, .max = {1, 2, 3}};
+  EXPECT_TRUE(box.Contains({1, 2, 3}));
+  EXPECT_TRUE(box.Contains({0.5, 1, 0}));
+  EXPECT_FALSE(box.Contains({0.5, 2.01, 1}));
+}
+
+TEST(BoxWorkspace, EmptyAxisIsRejectedNamingMax) {
+  const Box box{.min = {0, 0, 0}, .max = {1, 0, 3}};
+  try {
+    box.Validate();
+    FAIL() << "expected InputError";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.field(), "max");
+    EXPECT_EQ(error.value(), "[1, 0, 3]");
+  }
+}
+
+TEST(BoxWorkspace, NanCornerIsRejected) {
+  const Box box{.min = {0, std::nan(""), 0}, .max = {1, 1, 1}};
+  EXPECT_THROW(box.Validate(), InputError);
+}
+
 }  // namespace
-}  // namespace marsupial::maps
+}  // namespace marsupial

@@ -1,11 +1,18 @@
-// plan.json and summary.json, shared by plan, simulate and run.
-#include "run_files.hpp"
+// plan.json and plan.yaml of a planning query.
+#include "marsupial/eval/plan_file.hpp"
 
 #include <string>
+#include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "marsupial/mission/atomic_file.hpp"
 #include "marsupial/mission/enum_names.hpp"
+#include "marsupial/mission/mission_io.hpp"
 
-namespace marsupial::cli {
+#include "json_fields.hpp"
+
+namespace marsupial::eval {
 
 Mission ToMission(const planner::PlanResult& result) {
   Mission mission;
@@ -36,11 +43,13 @@ nlohmann::json FiguresJson(const planner::PathFigures& f) {
 
 }  // namespace
 
-nlohmann::json PlanJson(const Scenario& scenario,
-                        const planner::PlanResult& r,
-                        double world_build_s) {
+std::string FormatPlanJson(const Scenario& scenario,
+                           const planner::PlanResult& r,
+                           double world_build_s,
+                           const BuildInfo& build) {
   const bool solved = r.status == planner::PlanStatus::kSolved;
   nlohmann::json j = {
+      {"schema", kPlanSchema},
       {"status", planner::ToString(r.status)},
       {"reason", r.reason},
       {"planner", std::string(EnumName(scenario.planner.planner))},
@@ -67,25 +76,23 @@ nlohmann::json PlanJson(const Scenario& scenario,
     j["min_clearance_ugv_m"] = out.clearance.ugv;
     j["min_clearance_tether_m"] = out.clearance.tether;
   }
-  return j;
+  j["build"] = internal::BuildJson(build);
+  return j.dump(2) + "\n";
 }
 
-nlohmann::ordered_json SummaryJson(const sim::SimSummary& summary, WinchMode winch_mode) {
-  return {
-      {"status", std::string(sim::SimStatusName(summary.status))},
-      {"message", summary.message},
-      {"sim_time", summary.sim_time_s},
-      {"wall_time", summary.wall_time_s},
-      {"real_time_factor", summary.real_time_factor},
-      {"targets_reached", summary.targets_reached},
-      {"targets_missed", summary.targets_missed},
-      {"targets_total", summary.targets_total},
-      {"backend", std::string(EnumName(summary.backend))},
-      {"step", summary.step_s},
-      {"steps", summary.steps},
-      {"tether_step_min", summary.tether_step_min_s},
-      {"winch_mode", std::string(EnumName(winch_mode))},
-  };
+std::vector<std::filesystem::path> WritePlanFiles(const std::filesystem::path& dir,
+                                                  const Scenario& scenario,
+                                                  const planner::PlanResult& result,
+                                                  double world_build_s) {
+  std::vector<std::filesystem::path> written;
+  if (result.status == planner::PlanStatus::kSolved) {
+    SaveMission(dir / "plan.yaml", ToMission(result));
+    written.push_back(dir / "plan.yaml");
+  }
+  WriteFileAtomically(dir / "plan.json",
+                      FormatPlanJson(scenario, result, world_build_s, CurrentBuild()));
+  written.push_back(dir / "plan.json");
+  return written;
 }
 
-}  // namespace marsupial::cli
+}  // namespace marsupial::eval

@@ -1,5 +1,5 @@
 // Box: containment, growth, intersection and validation.
-#include "marsupial/maps/box.hpp"
+#include "marsupial/mission/box.hpp"
 
 #include <cmath>
 #include <limits>
@@ -7,7 +7,9 @@
 
 #include "marsupial/mission/input_error.hpp"
 
-namespace marsupial::maps {
+#include "field_check.hpp"
+
+namespace marsupial {
 
 bool Box::Contains(const Eigen::Vector3d& p) const {
   return (p.array() >= min.array()).all() && (p.array() <= max.array()).all();
@@ -28,6 +30,18 @@ Box Box::Intersection(const Box& other) const {
 
 Eigen::Vector3d Box::Clamp(const Eigen::Vector3d& p) const { return p.cwiseMax(min).cwiseMin(max); }
 
+void Box::Validate() const {
+  detail::RequireFinite("min", min);
+  detail::RequireFinite("max", max);
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!(min[axis] < max[axis])) {
+      throw InputError("max",
+                       detail::FormatVector(max),
+                       "must exceed min = " + detail::FormatVector(min) + " on every axis");
+    }
+  }
+}
+
 void Box::Validate(const std::string& name) const {
   std::ostringstream value;
   value << "[" << min.x() << ", " << min.y() << ", " << min.z() << "] .. [" << max.x() << ", "
@@ -43,4 +57,4 @@ Box Box::Empty() {
   return {Eigen::Vector3d::Constant(kInf), Eigen::Vector3d::Constant(-kInf)};
 }
 
-}  // namespace marsupial::maps
+}  // namespace marsupial

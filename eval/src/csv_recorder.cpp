@@ -1,9 +1,9 @@
 // CsvRecorder: the run folder's CSV files, one whole row per write.
-#include "marsupial/sim/recorder.hpp"
+#include "marsupial/eval/csv_recorder.hpp"
 
 #include <fmt/format.h>
 
-namespace marsupial::sim {
+namespace marsupial::eval {
 
 const char* const kUavCsvHeader =
     "t,x,y,z,vx,vy,vz,ax,ay,az,qw,qx,qy,qz,target_x,target_y,target_z,waypoint,thrust,tension,"
@@ -36,7 +36,7 @@ void CsvRecorder::Write(std::ostream& out, const std::string& row) {
   if (now - last_flush_ > std::chrono::milliseconds(500)) Flush();
 }
 
-void CsvRecorder::Uav(const UavRow& r) {
+void CsvRecorder::Uav(const sim::UavRow& r) {
   Write(*uav_,
         fmt::format("{:.3f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.5f},{:.5f},{:.5f},"
                     "{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{},{:.4f},{:.4f},{}\n",
@@ -63,7 +63,7 @@ void CsvRecorder::Uav(const UavRow& r) {
                     r.airborne ? 1 : 0));
 }
 
-void CsvRecorder::Ugv(const UgvRow& r) {
+void CsvRecorder::Ugv(const sim::UgvRow& r) {
   Write(*ugv_,
         fmt::format("{:.3f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},"
                     "{},{:.6f},{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{}\n",
@@ -88,19 +88,20 @@ void CsvRecorder::Ugv(const UgvRow& r) {
                     r.tether_contacts));
 }
 
-void CsvRecorder::Event(const EventRow& r) {
+void CsvRecorder::Event(const sim::EventRow& r) {
   std::string detail = r.detail;
   for (char& c : detail) {
     if (c == ',' || c == '\n' || c == '\r') c = ' ';
   }
-  Write(*events_,
-        fmt::format("{:.3f},{},{},{:.6f},{}\n", r.t, r.event, r.waypoint, r.value, detail));
+  Write(
+      *events_,
+      fmt::format("{:.3f},{},{},{:.6f},{}\n", r.t, EnumName(r.event), r.waypoint, r.value, detail));
 }
 
-void CsvRecorder::Tether(double t, const std::vector<TetherJointRow>& joints) {
+void CsvRecorder::Tether(double t, const std::vector<sim::TetherJointRow>& joints) {
   std::string rows;
   for (std::size_t k = 0; k < joints.size(); ++k) {
-    const TetherJointRow& j = joints[k];
+    const sim::TetherJointRow& j = joints[k];
     rows += fmt::format("{:.3f},{},{:.6f},{:.6f},{:.6f},{:.4f},{}\n",
                         t,
                         k,
@@ -121,4 +122,4 @@ void CsvRecorder::Flush() {
   last_flush_ = std::chrono::steady_clock::now();
 }
 
-}  // namespace marsupial::sim
+}  // namespace marsupial::eval

@@ -1,12 +1,12 @@
 // Occupied voxels in (x, y) buckets and the exact distance from an upright box to them.
-#include "voxel_index.hpp"
+#include "marsupial/maps/voxel_index.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 
-namespace marsupial::planner {
+namespace marsupial::maps {
 namespace {
 
 using Quad = std::array<Eigen::Vector2d, 4>;
@@ -61,7 +61,7 @@ double QuadSquared(const Quad& p, const Quad& q) {
 
 }  // namespace
 
-VoxelIndex::VoxelIndex(const maps::OccupancyMap& map, const maps::Box& region, double bucket)
+VoxelIndex::VoxelIndex(const OccupancyMap& map, const Box& region, double bucket)
     : bucket_(bucket) {
   if (region.IsEmpty()) return;
   origin_ = region.min.head<2>();
@@ -129,4 +129,4 @@ double VoxelIndex::UprightBoxClearance(const Eigen::Vector3d& centre,
   return std::sqrt(best);
 }
 
-}  // namespace marsupial::planner
+}  // namespace marsupial::maps

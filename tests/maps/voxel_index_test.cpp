@@ -1,5 +1,5 @@
 // VoxelIndex: exact upright-box distances against FCL's box-octree distance on small maps.
-#include "voxel_index.hpp"
+#include "marsupial/maps/voxel_index.hpp"
 
 #include <random>
 #include <vector>
@@ -8,22 +8,22 @@
 
 #include "marsupial/maps/clearance.hpp"
 
-namespace marsupial::planner {
+namespace marsupial::maps {
 namespace {
 
 // A few blocks of 0.05 m voxels: a wall, a post and a beam overhead.
-maps::OccupancyMap Blocks() {
+OccupancyMap Blocks() {
   std::vector<Eigen::Vector3d> voxels;
   for (double x = 1.025; x < 1.2; x += 0.05)
     for (double y = -1.475; y < 1.5; y += 0.05)
       for (double z = 0.025; z < 1.5; z += 0.05) voxels.emplace_back(x, y, z);
   for (double z = 0.025; z < 1.0; z += 0.05) voxels.emplace_back(-0.725, 0.325, z);
   for (double x = -1.475; x < 0.5; x += 0.05) voxels.emplace_back(x, -0.525, 1.725);
-  return maps::OccupancyMap::FromVoxels(0.05, voxels);
+  return OccupancyMap::FromVoxels(0.05, voxels);
 }
 
 TEST(VoxelIndex, UprightBoxDistanceAgreesWithFcl) {
-  const maps::OccupancyMap map = Blocks();
+  const OccupancyMap map = Blocks();
   const maps::CollisionChecker fcl(map);
   const VoxelIndex index(map, {Eigen::Vector3d(-3, -3, -1), Eigen::Vector3d(3, 3, 3)});
   EXPECT_GT(index.voxel_count(), 1000u);
@@ -49,10 +49,10 @@ TEST(VoxelIndex, UprightBoxDistanceAgreesWithFcl) {
 }
 
 TEST(VoxelIndex, ReportsTheCapWhenNothingIsNear) {
-  const maps::OccupancyMap map = Blocks();
+  const OccupancyMap map = Blocks();
   const VoxelIndex index(map, {Eigen::Vector3d(-3, -3, -1), Eigen::Vector3d(3, 3, 3)});
   EXPECT_DOUBLE_EQ(index.UprightBoxClearance({-2.5, 2.5, 0.6}, 0.3, {0.8, 0.6, 1.0}, 0.5), 0.5);
 }
 
 }  // namespace
-}  // namespace marsupial::planner
+}  // namespace marsupial::maps

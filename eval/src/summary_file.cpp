@@ -1,0 +1,60 @@
+// summary.json: the simulation's summary with typed status, backend and winch mode.
+#include "marsupial/eval/summary_file.hpp"
+
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "marsupial/mission/atomic_file.hpp"
+#include "marsupial/mission/enum_names.hpp"
+#include "marsupial/mission/input_error.hpp"
+
+#include "json_fields.hpp"
+
+namespace marsupial::eval {
+
+void WriteSummaryFile(const std::filesystem::path& path, const SummaryFile& file) {
+  const sim::SimSummary& s = file.summary;
+  const nlohmann::ordered_json j = {
+      {"schema", kSummarySchema},
+      {"status", std::string(EnumName(s.status))},
+      {"message", s.message},
+      {"sim_time", s.sim_time_s},
+      {"wall_time", s.wall_time_s},
+      {"real_time_factor", s.real_time_factor},
+      {"targets_reached", s.targets_reached},
+      {"targets_missed", s.targets_missed},
+      {"targets_total", s.targets_total},
+      {"backend", std::string(EnumName(s.backend))},
+      {"step", s.step_s},
+      {"steps", s.steps},
+      {"tether_step_min", s.tether_step_min_s},
+      {"winch_mode", std::string(EnumName(file.winch_mode))},
+      {"build", internal::BuildJson(file.build)},
+  };
+  WriteFileAtomically(path, j.dump(2) + "\n");
+}
+
+SummaryFile ReadSummaryFile(const std::filesystem::path& path) {
+  const internal::JsonFile j(path, kSummarySchema);
+  SummaryFile file;
+  sim::SimSummary& s = file.summary;
+  s.status = j.Enum<sim::SimStatus>("status");
+  s.message = j.Text("message");
+  s.sim_time_s = j.Number("sim_time");
+  s.wall_time_s = j.Number("wall_time");
+  s.real_time_factor = j.Number("real_time_factor");
+  s.targets_reached = static_cast<int>(j.Number("targets_reached"));
+  s.targets_missed = static_cast<int>(j.Number("targets_missed"));
+  s.targets_total = static_cast<int>(j.Number("targets_total"));
+  s.backend = j.Enum<TetherBackend>("backend");
+  s.step_s = j.Number("step");
+  s.steps = static_cast<long long>(j.Number("steps"));
+  s.tether_step_min_s = j.Number("tether_step_min");
+  file.winch_mode = j.Enum<WinchMode>("winch_mode");
+  file.build = j.Build();
+  return file;
+}
+
+}  // namespace marsupial::eval
