@@ -51,8 +51,9 @@ int main() {
       recording.tether.push_back(frame);
     }
   }
-  recording.events = {{.t = 20.0, .kind = "waypoint_reached", .waypoint = 0, .detail = ""},
-                      {.t = 40.0, .kind = "waypoint_reached", .waypoint = 1, .detail = ""}};
+  recording.events = {
+      {.t = 20.0, .kind = marsupial::sim::SimEvent::kWaypointReached, .waypoint = 0, .detail = ""},
+      {.t = 40.0, .kind = marsupial::sim::SimEvent::kWaypointReached, .waypoint = 1, .detail = ""}};
 
   const marsupial::eval::Metrics metrics =
       marsupial::eval::ComputeMetrics(recording, setup, /*world=*/nullptr, /*sim_time=*/NAN);

@@ -65,8 +65,10 @@ fs::path MakeFolder(const std::string& name) {
         "0.000,start,0,1.0,uav airborne\n"
         "1.000,waypoint_reached,0,0.0,\n");
   Write(dir / "summary.json",
-        R"({"status": "completed", "message": "", "sim_time": 1.0, "wall_time": 0.5,
-            "real_time_factor": 2.0, "targets_reached": 1, "targets_total": 1, "backend": "ode"})");
+        R"({"schema": "marsupial-summary/1", "status": "completed", "message": "",
+            "sim_time": 1.0, "wall_time": 0.5, "real_time_factor": 2.0, "targets_reached": 1,
+            "targets_missed": 0, "targets_total": 1, "backend": "ode", "step": 0.001,
+            "steps": 1000, "tether_step_min": 0.001, "winch_mode": "ptr"})");
   return dir;
 }
 
@@ -85,10 +87,13 @@ TEST(LoadRunFolder, ReadsEveryFile) {
   EXPECT_EQ(frame.Hanging().size(), 5u);
   EXPECT_DOUBLE_EQ(frame.Hanging().back().z(), 1.25);
   ASSERT_EQ(run.recording.events.size(), 2u);
-  EXPECT_EQ(run.recording.events[1].kind, "waypoint_reached");
+  EXPECT_EQ(run.recording.events[1].kind, sim::SimEvent::kWaypointReached);
   ASSERT_TRUE(run.summary.has_value());
-  EXPECT_EQ(run.summary->status, "completed");
-  EXPECT_DOUBLE_EQ(run.summary->real_time_factor, 2.0);
+  EXPECT_EQ(run.summary->summary.status, sim::SimStatus::kCompleted);
+  EXPECT_EQ(run.summary->summary.backend, TetherBackend::kOde);
+  EXPECT_EQ(run.summary->winch_mode, WinchMode::kPtr);
+  EXPECT_DOUBLE_EQ(run.summary->summary.real_time_factor, 2.0);
+  EXPECT_EQ(run.summary->build.revision, "unknown");  // a file without a build block
 }
 
 TEST(LoadRunFolder, NamesTheFileLineAndColumnOfBadInput) {
@@ -109,9 +114,34 @@ TEST(LoadRunFolder, NamesTheFileLineAndColumnOfBadInput) {
   EXPECT_THROW(LoadRunFolder(dir), InputError);
 }
 
+TEST(LoadRunFolder, UnknownEventAndStatusNamesAreErrorsNamingTheFile) {
+  const fs::path dir = MakeFolder("run_names");
+  Write(dir / "events.csv", "t,event,waypoint,value,detail\n0.000,start,0,1.0,\n1.0,landed,0,0,\n");
+  try {
+    LoadRunFolder(dir);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.field(), "event");
+    EXPECT_EQ(e.value(), "landed");
+  }
+  MakeFolder("run_names");
+  std::string summary = Read(dir / "summary.json");
+  summary.replace(summary.find("\"completed\""), 11, "\"finished\"");
+  Write(dir / "summary.json", summary);
+  try {
+    LoadRunFolder(dir);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "status");
+    EXPECT_EQ(e.value(), "finished");
+    EXPECT_NE(e.source().find("summary.json"), std::string::npos);
+  }
+}
+
 TEST(EvaluateRunFolder, WritesMetricsAndReport) {
   const fs::path dir = MakeFolder("run_evaluate");
-  const Evaluation e = EvaluateRunFolder(dir);
+  const Evaluation e = EvaluateRunFolder(dir, nullptr);
   EXPECT_TRUE(e.outcome.ok);
   EXPECT_EQ(e.metrics.paper.targets_reached, 1);
   EXPECT_DOUBLE_EQ(e.metrics.paper.sim_time, 1.0);

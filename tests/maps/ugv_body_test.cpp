@@ -55,9 +55,9 @@ TEST(UgvBody, ClearanceIgnoresTheFloorAndAgreesWithFclOnTheVoxelsAbove) {
 
 TEST(UgvBody, StepLowerThanTheGapIsDrivenOver) {
   const OccupancyMap map = PostAndStep(true);
-  // Over the 0.05 m step: it is below the 0.1 m gap, so only the post could be near.
-  EXPECT_DOUBLE_EQ(UgvBodyClearance(map, UgvBody{}, {-0.6, -1.1, 0.0}, 0.0, 0.3), 0.3);
-  // Without the gap the body meets it.
+  // Over the 0.05 m step the 0.1 m gap keeps the body 0.05 m above it; without the gap the body
+  // meets it.
+  EXPECT_NEAR(UgvBodyClearance(map, UgvBody{}, {-0.6, -1.1, 0.0}, 0.0, 0.3), 0.05, 1e-9);
   EXPECT_DOUBLE_EQ(UgvBodyClearance(map, UgvBody{.ground_gap = 0.0}, {-0.6, -1.1, 0.0}, 0.0, 0.3),
                    0.0);
 }
