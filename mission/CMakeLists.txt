@@ -19,6 +19,7 @@ marsupial_module(mission
     src/sim_config.cpp
     src/start_config.cpp
     src/tether_config.cpp
+    src/time_law.cpp
     src/yaml_document.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS yaml-cpp)
