@@ -40,6 +40,9 @@ void SimConfig::Validate() const {
   if (EnumName(ode_joint).empty())
     throw InputError(
         "ode_joint", std::to_string(static_cast<int>(ode_joint)), EnumRule<OdeJoint>());
+  if (EnumName(tracking).empty())
+    throw InputError(
+        "tracking", std::to_string(static_cast<int>(tracking)), EnumRule<TrackingMode>());
   if (EnumName(winch_mode).empty())
     throw InputError(
         "winch_mode", std::to_string(static_cast<int>(winch_mode)), EnumRule<WinchMode>());
@@ -49,6 +52,8 @@ void SimConfig::Validate() const {
   RequirePositive("ugv_tolerance", ugv_tolerance);
   RequirePositive("tether_tolerance", tether_tolerance);
   RequirePositive("waypoint_timeout", waypoint_timeout_s);
+  RequirePositive("arrival_window", arrival_window_s);
+  RequireNonNegative("settle_time", settle_time_s);
   RequirePositive("robot_rate", robot_rate_hz);
   RequirePositive("tether_rate", tether_rate_hz);
   RequirePositive("max_sim_time", max_sim_time_s);

@@ -2,6 +2,7 @@
 #include "marsupial/mission/time_law.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -103,33 +104,43 @@ TimeLaw::TimeLaw(const Mission& mission, TimeLawEnds ends) {
 
 MissionState TimeLaw::At(double t_s) const {
   const std::size_t n = t_.size();
-  Values y = y_.front();
-  Values dy = Values::Zero();
-  Values ddy = Values::Zero();
-  std::size_t segment = 0;
-  if (n >= 2) {
-    const double t = std::clamp(t_s, t_.front(), t_.back());
-    // The knot segment [t_k, t_k+1) holding t; the last one holds the end.
-    const auto after = std::upper_bound(t_.begin(), t_.end(), t);
-    const std::size_t k =
-        std::min<std::size_t>(static_cast<std::size_t>(after - t_.begin()), n - 1) - 1;
-    segment = waypoint_[k];
-    // Cubic Hermite basis on s in [0, 1] and its first two derivatives in s.
-    const double h = t_[k + 1] - t_[k];
-    const double s = (t - t_[k]) / h;
-    const double s2 = s * s;
-    const double s3 = s2 * s;
-    const Values& y0 = y_[k];
-    const Values& y1 = y_[k + 1];
-    const Values m0 = h * m_[k];
-    const Values m1 = h * m_[k + 1];
-    y = (2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * m0 + (-2 * s3 + 3 * s2) * y1 +
-        (s3 - s2) * m1;
-    dy = ((6 * s2 - 6 * s) * y0 + (3 * s2 - 4 * s + 1) * m0 + (-6 * s2 + 6 * s) * y1 +
-          (3 * s2 - 2 * s) * m1) /
-         h;
-    ddy = ((12 * s - 6) * y0 + (6 * s - 4) * m0 + (-12 * s + 6) * y1 + (6 * s - 2) * m1) / (h * h);
+  if (n < 2) {
+    MissionState state = StateOf(y_.front(), Values::Zero(), Values::Zero());
+    state.segment = 0;
+    return state;
   }
+  const double t = std::clamp(t_s, t_.front(), t_.back());
+  // The knot segment [t_k, t_k+1) holding t; the last one holds the end.
+  const auto after = std::upper_bound(t_.begin(), t_.end(), t);
+  const std::size_t k =
+      std::min<std::size_t>(static_cast<std::size_t>(after - t_.begin()), n - 1) - 1;
+  return OnSegment(k, t);
+}
+
+MissionState TimeLaw::OnSegment(std::size_t k, double t_s) const {
+  assert(k + 1 < t_.size());
+  // Cubic Hermite basis on s in [0, 1] and its first two derivatives in s.
+  const double h = t_[k + 1] - t_[k];
+  const double s = (t_s - t_[k]) / h;
+  const double s2 = s * s;
+  const double s3 = s2 * s;
+  const Values& y0 = y_[k];
+  const Values& y1 = y_[k + 1];
+  const Values m0 = h * m_[k];
+  const Values m1 = h * m_[k + 1];
+  const Values y = (2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * m0 + (-2 * s3 + 3 * s2) * y1 +
+                   (s3 - s2) * m1;
+  const Values dy = ((6 * s2 - 6 * s) * y0 + (3 * s2 - 4 * s + 1) * m0 + (-6 * s2 + 6 * s) * y1 +
+                     (3 * s2 - 2 * s) * m1) /
+                    h;
+  const Values ddy =
+      ((12 * s - 6) * y0 + (6 * s - 4) * m0 + (-12 * s + 6) * y1 + (6 * s - 2) * m1) / (h * h);
+  MissionState state = StateOf(y, dy, ddy);
+  state.segment = waypoint_[k];
+  return state;
+}
+
+MissionState TimeLaw::StateOf(const Values& y, const Values& dy, const Values& ddy) {
   MissionState state;
   state.p_WG = y.segment<3>(0);
   state.v_WG = dy.segment<3>(0);
@@ -143,8 +154,26 @@ MissionState TimeLaw::At(double t_s) const {
   state.tether_length = y[7];
   state.tether_rate = dy[7];
   state.tether_accel = ddy[7];
-  state.segment = segment;
   return state;
+}
+
+TimeLawPeaks SegmentPeaks(const TimeLaw& law, std::size_t k, int samples) {
+  const double t0 = law.knot_times()[k];
+  const double t1 = law.knot_times()[k + 1];
+  TimeLawPeaks peaks;
+  for (int j = 0; j <= samples; ++j) {
+    const MissionState s = law.OnSegment(k, t0 + (t1 - t0) * j / samples);
+    peaks.ugv_speed = std::max(peaks.ugv_speed, s.v_WG.head<2>().norm());
+    peaks.yaw_rate = std::max(peaks.yaw_rate, std::abs(s.yaw_rate_WG));
+    peaks.uav_speed = std::max(peaks.uav_speed, s.v_WA.norm());
+    peaks.tether_rate = std::max(peaks.tether_rate, std::abs(s.tether_rate));
+    if (j != 0 && j != samples) continue;
+    peaks.ugv_accel = std::max(peaks.ugv_accel, s.a_WG.head<2>().norm());
+    peaks.yaw_accel = std::max(peaks.yaw_accel, std::abs(s.yaw_accel_WG));
+    peaks.uav_accel = std::max(peaks.uav_accel, s.a_WA.norm());
+    peaks.tether_accel = std::max(peaks.tether_accel, std::abs(s.tether_accel));
+  }
+  return peaks;
 }
 
 }  // namespace marsupial

@@ -94,6 +94,22 @@ TEST(TimeLaw, TwoRestingWaypointsFollowTheSmoothstep) {
   }
 }
 
+TEST(SegmentPeaks, SmoothstepPeaksAreOneAndAHalfMeanSpeedAndSixDOverTSquared) {
+  // 3-4-5 displacement of the UAV over 2 s: speed peaks at 1.5 x 5 / 2 m/s mid-way and the
+  // acceleration at 6 x 5 / 2^2 m/s^2 at the ends.
+  Mission mission;
+  mission.waypoints.push_back(At(0.0, {0, 0, 0}, 0.0, {0, 0, 2}, 3.0));
+  mission.waypoints.push_back(At(2.0, {1, 0, 0}, 0.4, {3, 4, 2}, 4.0));
+  const TimeLawPeaks peaks = SegmentPeaks(TimeLaw(mission), 0);
+  EXPECT_NEAR(peaks.uav_speed, 3.75, 1e-12);
+  EXPECT_NEAR(peaks.uav_accel, 7.5, 1e-12);
+  EXPECT_NEAR(peaks.ugv_speed, 0.75, 1e-12);
+  EXPECT_NEAR(peaks.yaw_rate, 0.3, 1e-12);
+  EXPECT_NEAR(peaks.yaw_accel, 0.6, 1e-12);
+  EXPECT_NEAR(peaks.tether_rate, 0.75, 1e-12);
+  EXPECT_NEAR(peaks.tether_accel, 1.5, 1e-12);
+}
+
 TEST(TimeLaw, InteriorSlopeIsTheWeightedHarmonicMeanOfTheSecants) {
   // Secants 1 and 2 m/s over 1 s and 2 s: weights 2*2+1 = 5 and 2+2*1 = 4, slope 9/(5/1+4/2).
   Mission mission;

@@ -51,6 +51,22 @@ struct EnumNames<WinchMode> {
   }};
 };
 
+/// How the simulator follows a mission.
+enum class TrackingMode {
+  kAuto,        ///< kTrajectory when the mission has times, else kWaypoints.
+  kWaypoints,   ///< Waypoint by waypoint at cruise speed, each ended at its tolerance.
+  kTrajectory,  ///< The mission's time law, its velocity and acceleration fed forward.
+};
+
+template <>
+struct EnumNames<TrackingMode> {
+  static constexpr std::array<std::pair<TrackingMode, std::string_view>, 3> kNames{{
+      {TrackingMode::kAuto, "auto"},
+      {TrackingMode::kWaypoints, "waypoints"},
+      {TrackingMode::kTrajectory, "trajectory"},
+  }};
+};
+
 /// Cascaded UAV controller: position error -> velocity command -> acceleration -> thrust.
 struct UavControllerGains {
   double position = 1.0;     ///< Velocity command per position error [1/s], > 0.
@@ -130,7 +146,9 @@ struct SimConfig {
   double step_s = 0.001;                          ///< Physics step [s], > 0.
   int ode_iterations = 50;                        ///< QuickStep iterations (ode backend), >= 1.
   OdeJoint ode_joint = OdeJoint::kBall;           ///< Element-to-element joints (ode backend).
-  WinchMode winch_mode = WinchMode::kRtta;        ///< Source of the winch's target length.
+  TrackingMode tracking = TrackingMode::kAuto;    ///< How the mission is followed.
+  /// Source of the winch's target length when tracking waypoints (a trajectory's is its law's).
+  WinchMode winch_mode = WinchMode::kRtta;
   double rtta_k = 1.05;  ///< rtta: target length = k x outlet-to-UAV distance, >= 1.
   /// A target length below the straight distance d is raised to d x (1 + margin), >= 0.
   double short_length_margin = 0.02;
@@ -138,9 +156,15 @@ struct SimConfig {
   double ugv_tolerance = 0.15;        ///< UGV waypoint reached within this 2D distance [m], > 0.
   double tether_tolerance = 0.5;      ///< Tether length reached within this [m], > 0.
   double waypoint_timeout_s = 120.0;  ///< A waypoint not reached in this time is missed [s], > 0.
-  double robot_rate_hz = 20.0;        ///< Rows per second of uav.csv, ugv.csv [Hz], > 0.
-  double tether_rate_hz = 5.0;        ///< Recorded tether shapes per second [Hz], > 0.
-  bool realtime = false;              ///< Pace the run to the wall clock.
+  /// Trajectory tracking: a waypoint is reached when every robot is within its tolerance inside
+  /// this window centred on the waypoint's time [s], > 0.
+  double arrival_window_s = 1.0;
+  double settle_time_s = 5.0;  ///< Trajectory tracking runs on this long after the end [s], >= 0.
+  /// The UAV's sphere and the UGV's body collide with the map's obstacles.
+  bool body_contact = true;
+  double robot_rate_hz = 20.0;      ///< Rows per second of uav.csv, ugv.csv [Hz], > 0.
+  double tether_rate_hz = 5.0;      ///< Recorded tether shapes per second [Hz], > 0.
+  bool realtime = false;            ///< Pace the run to the wall clock.
   double max_sim_time_s = 14400.0;  ///< The run stops (timed out) at this simulated time [s], > 0.
   ControllerGains gains{};          ///< Controller gains.
 
@@ -155,6 +179,7 @@ void VisitFields(SimConfig& c, V&& v) {
   v("step", c.step_s);
   v("ode_iterations", c.ode_iterations);
   v("ode_joint", c.ode_joint);
+  v("tracking", c.tracking);
   v("winch_mode", c.winch_mode);
   v("rtta_k", c.rtta_k);
   v("short_length_margin", c.short_length_margin);
@@ -162,6 +187,9 @@ void VisitFields(SimConfig& c, V&& v) {
   v("ugv_tolerance", c.ugv_tolerance);
   v("tether_tolerance", c.tether_tolerance);
   v("waypoint_timeout", c.waypoint_timeout_s);
+  v("arrival_window", c.arrival_window_s);
+  v("settle_time", c.settle_time_s);
+  v("body_contact", c.body_contact);
   v("robot_rate", c.robot_rate_hz);
   v("tether_rate", c.tether_rate_hz);
   v("realtime", c.realtime);

@@ -51,6 +51,11 @@ class TimeLaw {
   /// end, its derivatives included).
   MissionState At(double t_s) const;
 
+  /// The state on the cubic of knot segment k, [knot_times()[k], knot_times()[k + 1]], at
+  /// `t_s` in that interval (its ends give the one-sided limits of the accelerations).
+  /// Precondition: k + 1 < knot_times().size().
+  MissionState OnSegment(std::size_t k, double t_s) const;
+
   double start_s() const { return t_.front(); }
   double end_s() const { return t_.back(); }
   /// Distinct knot times [s], increasing; knot k is waypoint knot_waypoint(k).
@@ -60,11 +65,30 @@ class TimeLaw {
  private:
   static constexpr int kChannels = 8;  // p_WG (3), yaw_WG, p_WA (3), tether_length.
   using Values = Eigen::Matrix<double, kChannels, 1>;
+  static MissionState StateOf(const Values& y, const Values& dy, const Values& ddy);
 
   std::vector<double> t_;
   std::vector<std::size_t> waypoint_;
   std::vector<Values> y_;  // Values at the knots.
   std::vector<Values> m_;  // Slopes at the knots [unit/s].
 };
+
+/// The largest rates of a time law over one knot segment: norms of the horizontal UGV and the
+/// 3D UAV velocity and acceleration, and magnitudes of the yaw's and the tether length's.
+struct TimeLawPeaks {
+  double ugv_speed = 0.0;     ///< [m/s].
+  double ugv_accel = 0.0;     ///< [m/s^2].
+  double yaw_rate = 0.0;      ///< [rad/s].
+  double yaw_accel = 0.0;     ///< [rad/s^2].
+  double uav_speed = 0.0;     ///< [m/s].
+  double uav_accel = 0.0;     ///< [m/s^2].
+  double tether_rate = 0.0;   ///< [m/s].
+  double tether_accel = 0.0;  ///< [m/s^2].
+};
+
+/// The peaks over knot segment k: accelerations exactly (linear in time on a cubic, so largest
+/// at an end), velocities from `samples` + 1 evenly spaced points (velocities are quadratic in
+/// time; 32 samples miss a peak by less than 0.1 %). Precondition: k + 1 < knot_times().size().
+TimeLawPeaks SegmentPeaks(const TimeLaw& law, std::size_t k, int samples = 32);
 
 }  // namespace marsupial
