@@ -12,6 +12,7 @@ marsupial_module(cli
     src/plan_command.cpp
     src/run_command.cpp
     src/run_files.cpp
+    src/sim_flags.cpp
     src/simulate_command.cpp
     src/verify_command.cpp
   PUBLIC_DEPS CLI11::CLI11 marsupial::mission marsupial::catenary marsupial::maps marsupial::sim

@@ -7,6 +7,7 @@ marsupial_module(planner
     src/drivable_field.cpp
     src/feasibility.cpp
     src/field_bounds.cpp
+    src/law_timing.cpp
     src/plan.cpp
     src/sampling_search.cpp
     src/tether_search.cpp

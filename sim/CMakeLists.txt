@@ -5,6 +5,7 @@ find_package(nlohmann_json REQUIRED)
 
 marsupial_module(sim
   SOURCES
+    src/body_contact.cpp
     src/contact_geometry.cpp
     src/controllers.cpp
     src/exact/exact_chain.cpp
@@ -16,5 +17,6 @@ marsupial_module(sim
     src/recorder.cpp
     src/simulation.cpp
     src/tether_physics.cpp
+    src/ugv_contact.cpp
   PUBLIC_DEPS Eigen3::Eigen marsupial::catenary marsupial::mission marsupial::maps
   PRIVATE_DEPS PkgConfig::ODE fmt::fmt nlohmann_json::nlohmann_json)

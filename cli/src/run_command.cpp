@@ -29,6 +29,7 @@
 #include "marsupial/sim/simulation.hpp"
 
 #include "run_files.hpp"
+#include "sim_flags.hpp"
 
 namespace marsupial::cli {
 namespace {
@@ -41,8 +42,7 @@ struct RunFlags {
   std::string scenario;
   std::string world;
   std::string output = "run";
-  std::string winch;
-  std::string backend;
+  SimFlags sim;
 };
 
 double Seconds(Clock::time_point since) {
@@ -126,13 +126,6 @@ class ProgressRecorder final : public sim::Recorder {
   Clock::time_point last_{};
 };
 
-template <class E>
-E ParseEnum(const std::string& flag, const std::string& text) {
-  const std::optional<E> value = EnumFromName<E>(text);
-  if (!value) throw InputError(flag, text, EnumRule<E>());
-  return *value;
-}
-
 // The scenario of a built-in world: its map, workspace, start and goal, defaults elsewhere.
 Scenario BuiltinScenario(const std::string& name) {
   if (!maps::IsBuiltinWorld(name)) {
@@ -191,10 +184,8 @@ ExitCode RunAll(const RunFlags& flags) {
   Scenario scenario = flags.scenario.empty()
                           ? BuiltinScenario(flags.world.empty() ? kDefaultWorld : flags.world)
                           : LoadScenario(flags.scenario);
-  if (!flags.winch.empty()) scenario.sim.winch_mode = ParseEnum<WinchMode>("--winch", flags.winch);
-  if (!flags.backend.empty()) {
-    scenario.sim.backend = ParseEnum<TetherBackend>("--backend", flags.backend);
-  }
+  // The plan is timed: auto tracking follows its law.
+  ApplySimFlags(flags.sim, true, &scenario.sim);
   scenario.Validate();
 
   const Progress progress;
@@ -303,8 +294,12 @@ void AddRunCommand(CLI::App& app, CommandStatus& status) {
   command->add_option("--world", flags->world, "Built-in world when no scenario is given")
       ->default_str(kDefaultWorld);
   command->add_option("-o,--output", flags->output, "Run folder")->capture_default_str();
-  command->add_option("--winch", flags->winch, "Winch mode: rtta|ptr (default from the scenario)");
-  command->add_option("--backend", flags->backend, "Tether physics: ode|exact");
+  command->add_option(
+      "--tracking", flags->sim.tracking, "auto|waypoints|trajectory (default from the scenario)");
+  command->add_option("--winch",
+                      flags->sim.winch,
+                      "Winch mode with waypoint tracking: rtta|ptr (default: the scenario)");
+  command->add_option("--backend", flags->sim.backend, "Tether physics: ode|exact");
   command->callback([flags, &status] { status.code = RunAll(*flags); });
 }
 

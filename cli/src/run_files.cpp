@@ -85,6 +85,7 @@ nlohmann::ordered_json SummaryJson(const sim::SimSummary& summary, WinchMode win
       {"steps", summary.steps},
       {"tether_step_min", summary.tether_step_min_s},
       {"winch_mode", std::string(EnumName(winch_mode))},
+      {"tracking", std::string(EnumName(summary.tracking))},
   };
 }
 

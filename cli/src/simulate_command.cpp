@@ -25,6 +25,7 @@
 #include "marsupial/sim/simulation.hpp"
 
 #include "run_files.hpp"
+#include "sim_flags.hpp"
 
 namespace marsupial::cli {
 namespace {
@@ -33,20 +34,12 @@ struct SimulateFlags {
   std::string mission;
   std::string map;
   std::string config;
-  std::string winch;
-  std::string backend;
+  SimFlags sim;
   std::string output = "simulation";
   std::string commands;
   int waypoints = 0;
   bool realtime = false;
 };
-
-template <class E>
-E ParseEnum(const std::string& flag, const std::string& text) {
-  const std::optional<E> value = EnumFromName<E>(text);
-  if (!value) throw InputError(flag, text, EnumRule<E>());
-  return *value;
-}
 
 // The box the world's distance field covers: around every waypoint, 2 m beyond.
 maps::Box MissionBox(const Mission& mission) {
@@ -67,16 +60,13 @@ ExitCode RunSimulate(const SimulateFlags& flags) {
   Scenario scenario;
   if (!flags.config.empty()) scenario = LoadScenario(flags.config);
   if (!flags.map.empty()) scenario.map.path = flags.map;
-  if (!flags.winch.empty()) scenario.sim.winch_mode = ParseEnum<WinchMode>("--winch", flags.winch);
-  if (!flags.backend.empty()) {
-    scenario.sim.backend = ParseEnum<TetherBackend>("--backend", flags.backend);
-  }
   if (flags.realtime) scenario.sim.realtime = true;
-  scenario.Validate();
   if (flags.waypoints < 0) {
     throw InputError("--waypoints", std::to_string(flags.waypoints), "must be >= 0");
   }
   Mission mission = LoadMission(flags.mission);
+  ApplySimFlags(flags.sim, mission.HasTimes(), &scenario.sim);
+  scenario.Validate();
   if (flags.waypoints > 0 && flags.waypoints < static_cast<int>(mission.waypoints.size())) {
     mission.waypoints.resize(static_cast<std::size_t>(flags.waypoints));
   }
@@ -157,8 +147,11 @@ void AddSimulateCommand(CLI::App& app, CommandStatus& status) {
   command->add_option("mission", flags->mission, "Mission file (reference format)")->required();
   command->add_option("--map", flags->map, "Octree map (.bt/.ot) or builtin:<name>; default flat");
   command->add_option("--config", flags->config, "Scenario file (robot, tether and sim blocks)");
-  command->add_option("--winch", flags->winch, "Winch mode: rtta|ptr (default from the config)");
-  command->add_option("--backend", flags->backend, "Tether physics: ode|exact");
+  command->add_option(
+      "--tracking", flags->sim.tracking, "auto|waypoints|trajectory (default from the config)");
+  command->add_option(
+      "--winch", flags->sim.winch, "Winch mode with waypoint tracking: rtta|ptr (default: config)");
+  command->add_option("--backend", flags->sim.backend, "Tether physics: ode|exact");
   command->add_option("-o,--output", flags->output, "Run folder")->capture_default_str();
   command->add_option(
       "--commands", flags->commands, "Live JSON-lines commands: - for stdin or a named pipe");

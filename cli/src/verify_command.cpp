@@ -96,8 +96,11 @@ ExitCode RunVerify(const VerifyFlags& flags) {
       scenario_obstacles ? std::move(*scenario_obstacles) : LoadObstacles(map_path, map_options);
   std::vector<planner::VerifyWaypoint> waypoints;
   for (const Waypoint& w : mission.waypoints) {
-    waypoints.push_back(
-        {.p_WG = w.p_WG, .yaw_WG = w.yaw_WG, .p_WA = w.p_WA, .tether_length = w.tether_length});
+    waypoints.push_back({.p_WG = w.p_WG,
+                         .yaw_WG = w.yaw_WG,
+                         .p_WA = w.p_WA,
+                         .tether_length = w.tether_length,
+                         .time_s = w.time_s});
   }
   const planner::VerifyReport report = planner::VerifyPath(waypoints, obstacles, options);
 

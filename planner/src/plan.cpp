@@ -17,6 +17,7 @@
 #include "marsupial/planner/tether_search.hpp"
 
 #include "drivable_field.hpp"
+#include "law_timing.hpp"
 #include "sampling_search.hpp"
 #include "trajectory_optimizer.hpp"
 #include "voxel_index.hpp"
@@ -85,24 +86,39 @@ std::string StateProblem(const StateCheck& check, const FeasibilityOptions& opti
 std::vector<VerifyWaypoint> ToVerify(const std::vector<PlannedWaypoint>& waypoints) {
   std::vector<VerifyWaypoint> out;
   for (const PlannedWaypoint& w : waypoints) {
-    out.push_back(
-        {.p_WG = w.p_WG, .yaw_WG = w.yaw_WG, .p_WA = w.p_WA, .tether_length = w.tether_length});
+    out.push_back({.p_WG = w.p_WG,
+                   .yaw_WG = w.yaw_WG,
+                   .p_WA = w.p_WA,
+                   .tether_length = w.tether_length,
+                   .time_s = w.time_s});
   }
   return out;
 }
 
-// The holonomic UGV keeps its start heading, the one its body was checked at.
-std::vector<PlannedWaypoint> ToWaypoints(const Trajectory& trajectory, double yaw) {
-  std::vector<PlannedWaypoint> out;
+// The holonomic UGV keeps its start heading, the one its body was checked at. Times: the
+// trajectory's, stretched where its time law would break a limit of the robots.
+std::vector<PlannedWaypoint> ToWaypoints(const Trajectory& trajectory,
+                                         double yaw,
+                                         const RobotConfig& robot) {
+  Mission mission;
   double time = 0.0;
   for (std::size_t i = 0; i < trajectory.points.size(); ++i) {
     const TrajectoryPoint& p = trajectory.points[i];
     if (i > 0) time += trajectory.dt[i - 1];
-    out.push_back({.p_WG = p.p_WG,
-                   .yaw_WG = yaw,
-                   .p_WA = p.p_WA,
-                   .tether_length = p.tether_length,
-                   .time_s = time});
+    mission.waypoints.push_back({.p_WG = p.p_WG,
+                                 .yaw_WG = yaw,
+                                 .p_WA = p.p_WA,
+                                 .tether_length = p.tether_length,
+                                 .time_s = time});
+  }
+  StretchToLimits(&mission, robot);
+  std::vector<PlannedWaypoint> out;
+  for (const Waypoint& w : mission.waypoints) {
+    out.push_back({.p_WG = w.p_WG,
+                   .yaw_WG = w.yaw_WG,
+                   .p_WA = w.p_WA,
+                   .tether_length = w.tether_length,
+                   .time_s = *w.time_s});
   }
   return out;
 }
@@ -527,7 +543,7 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
   const MotionLimits limits = MakeMotionLimits(scenario.robot);
   input.dt = TimeAtLimits(input.points, limits);
   const double start_yaw = scenario.start.yaw_WG;
-  std::vector<PlannedWaypoint> input_waypoints = ToWaypoints(input, start_yaw);
+  std::vector<PlannedWaypoint> input_waypoints = ToWaypoints(input, start_yaw, scenario.robot);
   const VerifyReport input_report =
       VerifyPath(ToVerify(input_waypoints), world.obstacles, verify_options, &world.field);
   result.before = Figures(input, input_report);
@@ -553,10 +569,11 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
         scenario.optimizer.shortcut ? ShortcutTrajectory(input, checker, limits) : input;
     const auto find_violations = [&](const Trajectory& t) {
       std::vector<WaypointSpan> spans;
-      for (const Violation& v :
-           VerifyPath(
-               ToVerify(ToWaypoints(t, start_yaw)), world.obstacles, verify_options, &world.field)
-               .violations) {
+      for (const Violation& v : VerifyPath(ToVerify(ToWaypoints(t, start_yaw, scenario.robot)),
+                                           world.obstacles,
+                                           verify_options,
+                                           &world.field)
+                                    .violations) {
         spans.push_back({.first = v.first_waypoint, .last = v.last_waypoint});
       }
       return spans;
@@ -582,7 +599,8 @@ PlanResult Plan(const Scenario& scenario, const maps::World& world) {
         why = "the optimised one leaves the ground";
         continue;
       }
-      const std::vector<PlannedWaypoint> candidate = ToWaypoints(*blended, start_yaw);
+      const std::vector<PlannedWaypoint> candidate =
+          ToWaypoints(*blended, start_yaw, scenario.robot);
       const VerifyReport report =
           VerifyPath(ToVerify(candidate), world.obstacles, verify_options, &world.field);
       const PathFigures figures = Figures(*blended, report);

@@ -10,6 +10,7 @@
 #include "marsupial/catenary/curve.hpp"
 #include "marsupial/catenary/solver.hpp"
 #include "marsupial/mission/robot_config.hpp"
+#include "marsupial/mission/time_law.hpp"
 
 #include "field_bounds.hpp"
 #include "voxel_index.hpp"
@@ -86,6 +87,20 @@ class RunTracker {
   double required_;
   std::optional<Violation> open_;
 };
+
+// The time law of timed waypoints; nothing when a waypoint has no time.
+std::optional<TimeLaw> LawOf(const std::vector<VerifyWaypoint>& waypoints) {
+  Mission mission;
+  for (const VerifyWaypoint& w : waypoints) {
+    if (!w.time_s) return std::nullopt;
+    mission.waypoints.push_back({.p_WG = w.p_WG,
+                                 .yaw_WG = w.yaw_WG,
+                                 .p_WA = w.p_WA,
+                                 .tether_length = w.tether_length,
+                                 .time_s = w.time_s});
+  }
+  return TimeLaw(mission);
+}
 
 }  // namespace
 
@@ -214,16 +229,26 @@ VerifyReport VerifyPath(const std::vector<VerifyWaypoint>& waypoints,
     tether.Add(d_tether < options.tether_clearance, position, d_tether, where, report.violations);
   };
 
+  const std::optional<TimeLaw> law = LawOf(waypoints);
   check(waypoints.front(), 0.0);
   for (std::size_t i = 1; i < waypoints.size(); ++i) {
     const VerifyWaypoint& a = waypoints[i - 1];
     const VerifyWaypoint& b = waypoints[i];
     const double longest = std::max((b.p_WG - a.p_WG).norm(), (b.p_WA - a.p_WA).norm());
-    const int steps = std::max(1, static_cast<int>(std::ceil(longest / options.step)));
+    // The law stays inside the box of its segment's ends, so its path is at most sqrt(3) times
+    // the chord.
+    const double reach = law ? std::sqrt(3.0) * longest : longest;
+    const int steps = std::max(1, static_cast<int>(std::ceil(reach / options.step)));
     for (int k = 1; k <= steps; ++k) {
       const double t = static_cast<double>(k) / steps;
       VerifyWaypoint s = k == steps ? b : a;
-      if (k != steps) {
+      if (k != steps && law) {
+        const MissionState m = law->At(*a.time_s + t * (*b.time_s - *a.time_s));
+        s.p_WG = m.p_WG;
+        s.p_WA = m.p_WA;
+        s.tether_length = m.tether_length;
+        s.yaw_WG = m.yaw_WG;
+      } else if (k != steps) {
         s.p_WG = a.p_WG + t * (b.p_WG - a.p_WG);
         s.p_WA = a.p_WA + t * (b.p_WA - a.p_WA);
         s.tether_length = a.tether_length + t * (b.tether_length - a.tether_length);

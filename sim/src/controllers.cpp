@@ -50,11 +50,15 @@ class DefaultUavController final : public UavController {
         speed = std::min(speed, command.speed * std::sqrt(d / uav_.slow_down_distance));
       }
       if (d > 1e-12) v_des = e * (speed / d);
-    } else {
+    } else if (command.mode == UavMode::kVelocity) {
       v_des = command.v_WA;
+    } else {
+      v_des = command.v_WA + gains_.position * (command.p_WA - s.p_WA);
     }
     v_des = Clip(v_des, uav_.max_speed);
-    const Eigen::Vector3d a_des = Clip(gains_.velocity * (v_des - s.v_WA), uav_.max_accel);
+    const Eigen::Vector3d a_ff =
+        command.mode == UavMode::kTrajectory ? command.a_WA : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d a_des = Clip(a_ff + gains_.velocity * (v_des - s.v_WA), uav_.max_accel);
 
     // Force wanted, tilt-limited; thrust is its projection on the current body z axis.
     Eigen::Vector3d f = uav_.mass * (a_des - gravity) - disturbance_;
@@ -109,9 +113,14 @@ class DefaultUgvController final : public UgvController {
     const Eigen::Vector2d e = command.p_WG - s.p_WG.head<2>();
     const double d = e.norm();
     UgvMotion out;
-    if (d > 1e-12) out.v_WG = e * (std::min(command.speed, gains_.position * d) / d);
-    out.yaw_rate = std::clamp(
-        gains_.yaw * WrapAngle(command.yaw - s.yaw), -ugv_.max_yaw_rate, ugv_.max_yaw_rate);
+    double yaw_rate = gains_.yaw * WrapAngle(command.yaw - s.yaw);
+    if (command.mode == UgvMode::kTrajectory) {
+      out.v_WG = command.v_WG + gains_.position * e;
+      yaw_rate += command.yaw_rate;
+    } else if (d > 1e-12) {
+      out.v_WG = e * (std::min(command.speed, gains_.position * d) / d);
+    }
+    out.yaw_rate = std::clamp(yaw_rate, -ugv_.max_yaw_rate, ugv_.max_yaw_rate);
     return out;
   }
 

@@ -11,10 +11,13 @@
 
 #include "marsupial/maps/world.hpp"
 #include "marsupial/mission/input_error.hpp"
+#include "marsupial/mission/time_law.hpp"
 #include "marsupial/sim/hanging_start.hpp"
 
+#include "body_contact.hpp"
 #include "contact_geometry.hpp"
 #include "tether_physics.hpp"
+#include "ugv_contact.hpp"
 
 namespace marsupial::sim {
 namespace {
@@ -27,6 +30,10 @@ constexpr int kDivergencePollSteps = 10;
 constexpr double kObstacleQueryRange = 1.0;  // [m]
 constexpr double kMaxGroundStep = 0.1;       // [m] larger height changes are holes in the map.
 constexpr double kEpisodeHold = 0.5;         // [s] a condition false this long ends its episode.
+constexpr double kUgvContact = 0.01;         // [m] a UGV body this near an obstacle touches it.
+constexpr double kUgvGradientStep = 0.01;    // [m] finite differences of the UGV's clearance.
+// The UGV body's clearance is measured only this near an obstacle [m].
+constexpr double kUgvClearanceRange = 0.3;
 
 Eigen::Vector3d ToEigen(const dReal* v) { return {v[0], v[1], v[2]}; }
 
@@ -72,6 +79,17 @@ class Episode {
   double last_true_ = 0.0;
 };
 
+// The tracking a run uses: kAuto resolved by whether the mission has times.
+TrackingMode ResolveTracking(TrackingMode mode, const Mission& mission) {
+  if (mode == TrackingMode::kAuto) {
+    return mission.HasTimes() ? TrackingMode::kTrajectory : TrackingMode::kWaypoints;
+  }
+  if (mode == TrackingMode::kTrajectory && !mission.HasTimes()) {
+    throw InputError("sim.tracking", "trajectory", "needs a mission with a time at every waypoint");
+  }
+  return mode;
+}
+
 // Steps between recorded rows at `rate_hz` [Hz] with steps of `step_s` [s].
 long long RecordEvery(double rate_hz, double step_s) {
   return std::max(1LL, std::llround(1.0 / (rate_hz * step_s)));
@@ -107,6 +125,11 @@ struct Simulation::Impl {
   void ReadState(double dt);
   void CheckDivergence();
   void Track();
+  void TrackLaw();
+  void JudgeWaypoints(bool final);
+  void ResolveUavContact();
+  Eigen::Vector2d HeldOutOfObstacles(const Eigen::Vector2d& v, double step);
+  double UgvBodyClearance(const Eigen::Vector3d& p_WG, double yaw) const;
   void PollCommands();
   void CheckContacts();
   void Emit(const std::string& event, int wp, double value, const std::string& detail = "");
@@ -176,6 +199,23 @@ struct Simulation::Impl {
   std::optional<double> live_length;
   double live_start = 0.0;
 
+  // Trajectory tracking: the law, its clock (paused while a live command is served and until
+  // the robots are back where the law paused) and its reference now.
+  TrackingMode tracking = TrackingMode::kWaypoints;
+  std::optional<TimeLaw> law;
+  bool law_running = false;
+  bool law_paused = false;
+  double law_t = 0.0;
+  double law_pause_start = 0.0;
+  MissionState ref;
+  double target_rate = 0.0;
+
+  ContactCache uav_cache;
+  bool uav_touched = false;
+  bool ugv_touched = false;
+  double ugv_clearance = 0.0;              // Body clearance when last measured [m].
+  double ugv_travel = kUgvClearanceRange;  // Distance driven since [m].
+
   Episode uav_contact;
   Episode ugv_contact;
   Episode tether_contact;
@@ -190,6 +230,8 @@ Simulation::Impl::Impl(const Model& m, const Mission& mission_in, SimulationOpti
       dt(m.sim.step_s),
       robot_every(RecordEvery(m.sim.robot_rate_hz, m.sim.step_s)) {
   mission.Validate();
+  tracking = ResolveTracking(model.sim.tracking, mission);
+  if (tracking == TrackingMode::kTrajectory) law.emplace(mission);
   InitOdeOnce();
   // QuickStep reorders constraints with ODE's global random generator: seed it per run.
   dRandSetSeed(0);
@@ -363,17 +405,60 @@ void Simulation::Impl::UpdateTargets() {
   }
   ugv_command.p_WG = live_ugv.value_or(w.p_WG.head<2>());
   ugv_command.yaw = live_ugv ? ugv.yaw : w.yaw_WG;
+  // On the law: its reference, its velocity and acceleration fed forward (held while paused).
+  const bool on_law = law_running && !live_uav && !live_ugv && !live_length;
+  if (law_running) {
+    ref = law->At(law_t);
+    if (law_paused) {
+      ref.v_WG.setZero();
+      ref.a_WG.setZero();
+      ref.yaw_rate_WG = 0.0;
+      ref.v_WA.setZero();
+      ref.a_WA.setZero();
+      ref.tether_rate = 0.0;
+    }
+  }
+  if (law_running && !on_law) {
+    // Serving a live command: what it does not move holds the law's paused state.
+    uav_command.p_WA = live_uav.value_or(ref.p_WA);
+    ugv_command.p_WG = live_ugv.value_or(ref.p_WG.head<2>());
+    ugv_command.yaw = live_ugv ? ugv.yaw : ref.yaw_WG;
+  }
+  if (on_law) {
+    uav_command.mode = UavMode::kTrajectory;
+    uav_command.p_WA = ref.p_WA;
+    uav_command.v_WA = ref.v_WA;
+    uav_command.a_WA = ref.a_WA;
+    ugv_command.mode = UgvMode::kTrajectory;
+    ugv_command.p_WG = ref.p_WG.head<2>();
+    ugv_command.yaw = ref.yaw_WG;
+    ugv_command.v_WG = ref.v_WG.head<2>();
+    ugv_command.yaw_rate = ref.yaw_rate_WG;
+  } else {
+    uav_command.mode = UavMode::kPosition;
+    ugv_command.mode = UgvMode::kPosition;
+  }
 
   // Winch target: rtta k x distance or the planned length, never shorter than the straight
   // distance plus the margin, and within what the drum holds. A planned length must also
   // reach the UAV's target: an inextensible tether would otherwise hold the UAV short of it.
   const double distance = (uav.p_WA - Outlet()).norm();
-  const bool rtta = model.sim.winch_mode == WinchMode::kRtta && !live_length;
+  const bool rtta = tracking == TrackingMode::kWaypoints &&
+                    model.sim.winch_mode == WinchMode::kRtta && !live_length;
   const double needed = rtta ? distance : std::max(distance, (uav_command.p_WA - Outlet()).norm());
-  double target = rtta ? model.sim.rtta_k * distance : w.tether_length;
+  double target =
+      rtta ? model.sim.rtta_k * distance : (law_running ? ref.tether_length : w.tether_length);
+  target_rate = 0.0;
+  if (on_law) {
+    target = ref.tether_length;
+    target_rate = ref.tether_rate;
+  }
   if (live_length) target = *live_length;
   const bool short_target = target < needed;
-  if (short_target) target = needed * (1.0 + model.sim.short_length_margin);
+  if (short_target) {
+    target = needed * (1.0 + model.sim.short_length_margin);
+    target_rate = 0.0;
+  }
   if (raised.Update(short_target, t) == Episode::Edge::kBegin) {
     Emit("length_raised", wp, target, "target shorter than the outlet-to-UAV distance");
   }
@@ -397,6 +482,7 @@ void Simulation::Impl::ControlUgv(double step) {
   const double max_dv = model.robot.ugv.max_accel * step;
   if (dv.norm() > max_dv) dv *= max_dv / dv.norm();
   ugv_motion.v_WG += dv;
+  ugv_motion.v_WG = HeldOutOfObstacles(ugv_motion.v_WG, step);
   ugv_motion.yaw_rate =
       std::clamp(wanted.yaw_rate, -model.robot.ugv.max_yaw_rate, model.robot.ugv.max_yaw_rate);
   const Eigen::Vector2d next = ugv.p_WG.head<2>() + ugv_motion.v_WG * step;
@@ -414,9 +500,37 @@ void Simulation::Impl::ControlUgv(double step) {
   dBodySetAngularVel(ugv_body, 0.0, 0.0, ugv_motion.yaw_rate);
 }
 
+Eigen::Vector2d Simulation::Impl::HeldOutOfObstacles(const Eigen::Vector2d& v, double step) {
+  if (!model.sim.body_contact || model.world == nullptr) return v;
+  // The clearance changes at most by the distance driven: measure it only when it may be near.
+  ugv_travel += v.norm() * step;
+  if (ugv_clearance - ugv_travel > kUgvContact + kUgvGradientStep) return v;
+  const UgvClearance clearance = [&](const Eigen::Vector2d& p) {
+    return UgvBodyClearance(Eigen::Vector3d(p.x(), p.y(), ugv.p_WG.z()), ugv.yaw);
+  };
+  bool touching = false;
+  const Eigen::Vector2d out = WithoutInwardVelocity(
+      clearance, ugv.p_WG.head<2>(), v, kUgvContact, kUgvGradientStep, &touching);
+  ugv_clearance = clearance(ugv.p_WG.head<2>());
+  ugv_travel = 0.0;
+  if (touching) ugv_touched = true;
+  return out;
+}
+
+double Simulation::Impl::UgvBodyClearance(const Eigen::Vector3d& p_WG, double yaw) const {
+  const Eigen::Vector3d size = model.robot.ugv.body_size;
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  // The body box stands on the ground with a small gap so it does not touch the floor itself.
+  X_WB.translation() = p_WG + Eigen::Vector3d(0.0, 0.0, 0.5 * size.z() + 0.05);
+  return model.world->collision.Box(X_WB, size, kUgvClearanceRange).distance;
+}
+
 void Simulation::Impl::ControlWinch(double step) {
   const WinchConfig& w = model.robot.winch;
-  double rate = winch_controller->Update(winch, target_length, step);
+  double rate = tracking == TrackingMode::kTrajectory
+                    ? winch_controller->Track(winch, target_length, target_rate, step)
+                    : winch_controller->Update(winch, target_length, step);
   rate = std::clamp(rate, -w.MaxPayoutRate(), w.MaxPayoutRate());
   const double max_change = w.drum_radius * w.max_accel * step;
   rate = std::clamp(rate, winch.rate - max_change, winch.rate + max_change);
@@ -462,6 +576,17 @@ void Simulation::Impl::ReadState(double step) {
   ugv.yaw_rate = ugv_motion.yaw_rate;
 }
 
+void Simulation::Impl::ResolveUavContact() {
+  if (!model.sim.body_contact || !contacts->has_map() || landed != nullptr) return;
+  Eigen::Vector3d p = ToEigen(dBodyGetPosition(uav_body));
+  Eigen::Vector3d v = ToEigen(dBodyGetLinearVel(uav_body));
+  if (!p.allFinite() || !v.allFinite()) return;
+  if (!PushSphereOut(*contacts, model.robot.uav.radius, &uav_cache, &p, &v)) return;
+  uav_touched = true;
+  dBodySetPosition(uav_body, p.x(), p.y(), p.z());
+  dBodySetLinearVel(uav_body, v.x(), v.y(), v.z());
+}
+
 void Simulation::Impl::CheckDivergence() {
   std::string why;
   if (!uav.p_WA.allFinite() || !uav.v_WA.allFinite() || !uav.q_WA.coeffs().allFinite()) {
@@ -498,6 +623,10 @@ void Simulation::Impl::Track() {
     return;
   }
   if (phase != Phase::kTracking) return;
+  if (law_running) {
+    TrackLaw();
+    return;
+  }
   const double e_uav = (uav.p_WA - uav_command.p_WA).norm();
   const double e_ugv = (ugv.p_WG.head<2>() - ugv_command.p_WG).norm();
   const double e_len = std::abs(winch.length - target_length);
@@ -527,7 +656,79 @@ void Simulation::Impl::Track() {
   }
   ++wp;
   wp_start = t;
+  if (law && wp == 1) {
+    // Waypoint 0 reached or missed: the law's time starts here.
+    law_running = true;
+    law_t = law->start_s();
+    Emit("law_start", wp, law_t);
+    return;
+  }
   if (wp >= n) Finish(SimStatus::kCompleted, "");
+}
+
+void Simulation::Impl::JudgeWaypoints(bool final) {
+  const int n = static_cast<int>(mission.waypoints.size());
+  const double half = 0.5 * model.sim.arrival_window_s;
+  while (wp < n) {
+    const Waypoint& w = mission.waypoints[wp];
+    if (!final && law_t < *w.time_s - half) return;
+    const double e_uav = (uav.p_WA - w.p_WA).norm();
+    const double e_ugv = (ugv.p_WG.head<2>() - w.p_WG.head<2>()).norm();
+    const double e_len = std::abs(winch.length - w.tether_length);
+    if (e_uav <= model.sim.uav_tolerance && e_ugv <= model.sim.ugv_tolerance &&
+        e_len <= model.sim.tether_tolerance) {
+      Emit("waypoint_reached", wp, e_uav);
+      ++reached;
+    } else if (final || law_t > *w.time_s + half) {
+      std::ostringstream s;
+      s << "uav " << e_uav << " m, ugv " << e_ugv << " m, tether " << e_len
+        << " m from the waypoint inside its arrival window";
+      Emit("waypoint_missed", wp, e_uav, s.str());
+      ++missed;
+    } else {
+      return;
+    }
+    ++wp;
+  }
+}
+
+void Simulation::Impl::TrackLaw() {
+  const bool live = live_uav || live_ugv || live_length;
+  if (live) {
+    if (!law_paused) {
+      law_paused = true;
+      Emit("law_paused", wp, law_t);
+    }
+    const double e_uav = (uav.p_WA - uav_command.p_WA).norm();
+    const double e_ugv = (ugv.p_WG.head<2>() - ugv_command.p_WG).norm();
+    const double e_len = std::abs(winch.length - target_length);
+    const bool at_target = e_uav <= model.sim.uav_tolerance && e_ugv <= model.sim.ugv_tolerance &&
+                           e_len <= model.sim.tether_tolerance;
+    if (at_target || t - live_start > model.sim.waypoint_timeout_s) {
+      Emit(at_target ? "live_target_reached" : "live_target_missed", wp, e_uav);
+      live_uav.reset();
+      live_ugv.reset();
+      live_length.reset();
+      law_pause_start = t;
+    }
+    return;
+  }
+  if (law_paused) {
+    // Back to where the law paused, then on from there.
+    const bool back = (uav.p_WA - ref.p_WA).norm() <= model.sim.uav_tolerance &&
+                      (ugv.p_WG.head<2>() - ref.p_WG.head<2>()).norm() <= model.sim.ugv_tolerance &&
+                      std::abs(winch.length - ref.tether_length) <= model.sim.tether_tolerance;
+    if (!back && t - law_pause_start <= model.sim.waypoint_timeout_s) return;
+    law_paused = false;
+    Emit("law_resumed", wp, law_t);
+    return;
+  }
+  JudgeWaypoints(false);
+  law_t += dt;
+  if (law_t >= law->end_s() + model.sim.settle_time_s) {
+    JudgeWaypoints(true);
+    Finish(SimStatus::kCompleted, "");
+  }
 }
 
 void Simulation::Impl::PollCommands() {
@@ -555,15 +756,17 @@ void Simulation::Impl::CheckContacts() {
   edge(tether->contact_count() > 0, &tether_contact, "tether");
   if (model.world == nullptr) return;
   const maps::CollisionChecker& collision = model.world->collision;
+  // With body contact the UAV is held out of the voxels: its contacts are the pushes.
   const bool uav_hit =
-      collision.Sphere(uav.p_WA, model.robot.uav.radius, kObstacleQueryRange).collides;
+      model.sim.body_contact
+          ? uav_touched
+          : collision.Sphere(uav.p_WA, model.robot.uav.radius, kObstacleQueryRange).collides;
+  uav_touched = false;
   edge(uav_hit, &uav_contact, "uav");
-  const Eigen::Vector3d size = model.robot.ugv.body_size;
-  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-  X_WB.linear() = Eigen::AngleAxisd(ugv.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  // The body box stands on the ground with a small gap so it does not touch the floor itself.
-  X_WB.translation() = ugv.p_WG + Eigen::Vector3d(0.0, 0.0, 0.5 * size.z() + 0.05);
-  const bool ugv_hit = collision.Box(X_WB, size, kObstacleQueryRange).collides;
+  // With body contact the UGV is held out of the obstacles: its contacts are the touches.
+  const bool ugv_hit =
+      model.sim.body_contact ? ugv_touched : UgvBodyClearance(ugv.p_WG, ugv.yaw) <= 0.0;
+  ugv_touched = false;
   edge(ugv_hit, &ugv_contact, "ugv");
 }
 
@@ -578,6 +781,7 @@ void Simulation::Impl::Step() {
   ControlWinch(dt);
   ControlUav(dt);
   tether->Step(dt);
+  ResolveUavContact();
   ++steps;
   t = static_cast<double>(steps) * dt;
   ReadState(dt);
@@ -612,6 +816,11 @@ UavState Simulation::uav() const { return impl_->uav; }
 UgvState Simulation::ugv() const { return impl_->ugv; }
 WinchState Simulation::winch() const { return impl_->winch; }
 int Simulation::waypoint() const { return impl_->wp; }
+TrackingMode Simulation::tracking() const { return impl_->tracking; }
+std::optional<double> Simulation::law_time() const {
+  if (!impl_->law_running) return std::nullopt;
+  return impl_->law_t;
+}
 
 UavRow Simulation::uav_row() const {
   const Impl& s = *impl_;
@@ -686,6 +895,7 @@ SimSummary Simulation::summary() const {
   summary.targets_reached = s.reached;
   summary.targets_missed = s.missed;
   summary.backend = s.model.sim.backend;
+  summary.tracking = s.tracking;
   summary.step_s = s.dt;
   summary.steps = s.steps;
   summary.tether_step_min_s = std::min(s.dt, s.tether->min_step_s());

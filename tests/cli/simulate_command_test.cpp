@@ -209,3 +209,23 @@ TEST(SimulateCommand, FliesOnlyTheFirstWaypointsWhenAsked) {
 }
 
 }  // namespace
+
+TEST(SimulateCommand, WinchModeWithTrajectoryTrackingIsAnInputError) {
+  const auto dir = Scratch("winch_with_trajectory");
+  const ProcessResult run =
+      RunMarsupial("simulate " + HoverMission(dir).string() +
+                       " --tracking trajectory --winch rtta -o " + (dir / "run").string(),
+                   true);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.out,
+            "marsupial: error: --winch = rtta: applies to waypoint tracking only (the "
+            "trajectory's winch follows its time law); add --tracking waypoints\n");
+  // An unknown tracking is refused the same way.
+  const ProcessResult bad = RunMarsupial(
+      "simulate " + HoverMission(dir).string() + " --tracking fast -o " + (dir / "run").string(),
+      true);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find("--tracking = fast: must be one of auto, waypoints, trajectory"),
+            std::string::npos)
+      << bad.out;
+}

@@ -31,3 +31,7 @@ marsupial_test(planner_verify_test SOURCES verify_test.cpp DEPS marsupial::plann
 
 marsupial_test(planner_feasibility_test SOURCES feasibility_test.cpp DEPS marsupial::planner
                LABEL unit)
+
+marsupial_test(planner_law_timing_test SOURCES law_timing_test.cpp DEPS marsupial::planner
+               LABEL unit)
+target_include_directories(planner_law_timing_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)

@@ -7,6 +7,7 @@
 
 #include "marsupial/maps/distance_field.hpp"
 #include "marsupial/maps/occupancy_map.hpp"
+#include "marsupial/mission/input_error.hpp"
 
 namespace marsupial::planner {
 namespace {
@@ -44,6 +45,23 @@ TEST(VerifyPath, FindsTheUgvAndUavTooCloseToTheWall) {
   EXPECT_EQ(bad.violations.back().kind, ViolationKind::kUgvClearance);
   EXPECT_NEAR(bad.violations.back().worst_value, 0.2, 1e-9);
   EXPECT_NEAR(bad.violations.back().last_waypoint, 2.0, 1e-9);
+}
+
+TEST(VerifyPath, TimedWaypointsAreCheckedAlongTheirTimeLaw) {
+  const maps::OccupancyMap map = WallAndBeam();
+  std::vector<VerifyWaypoint> timed = Path();
+  for (std::size_t i = 0; i < timed.size(); ++i) timed[i].time_s = 4.0 * static_cast<double>(i);
+  const VerifyReport plain = VerifyPath(Path(), map, VerifyOptions{});
+  const VerifyReport law = VerifyPath(timed, map, VerifyOptions{});
+  // The law keeps each coordinate between its segment's ends, so here it stays within a
+  // centimetre of the straight segments' clearances; it is sampled more densely.
+  EXPECT_NEAR(law.minimum.uav, plain.minimum.uav, 0.01);
+  EXPECT_NEAR(law.minimum.ugv, plain.minimum.ugv, 0.01);
+  EXPECT_NEAR(law.minimum.tether, plain.minimum.tether, 0.01);
+  EXPECT_GT(law.states_checked, plain.states_checked);
+  // Times that do not make a law are refused.
+  timed[1].time_s = 0.0;
+  EXPECT_THROW(VerifyPath(timed, map, VerifyOptions{}), InputError);
 }
 
 TEST(VerifyPath, TheDistanceFieldOnlySavesTime) {

@@ -3,13 +3,17 @@
 #include "marsupial/sim/simulation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "marsupial/maps/world.hpp"
 #include "marsupial/mission/input_error.hpp"
+#include "marsupial/mission/time_law.hpp"
 #include "marsupial/sim/exact_chain.hpp"
 #include "marsupial/sim/live_command.hpp"
 #include "marsupial/sim/recorder.hpp"
@@ -283,6 +287,258 @@ TEST(TetherLayout, VShapeJointsAreOneElementApart) {
   }
   EXPECT_NEAR((joints.back() - joints[last]).norm(), length - layout.joint_arc[last], 1e-9);
   EXPECT_EQ(joints.front(), a);
+}
+
+// Trajectory tracking ------------------------------------------------------------------------
+
+// The UGV drives 1.5 m along x in 30 s while the UAV flies 3 m along x at 2.5 m, the tether
+// 1.1 x the outlet-to-UAV distance, a waypoint every 2 s.
+Mission TimedMission() {
+  const Eigen::Vector3d outlet_G = RobotConfig{}.winch.p_GO;
+  Mission mission;
+  for (int k = 0; k <= 15; ++k) {
+    const double t = 2.0 * k;
+    const Eigen::Vector3d p_WG(0.05 * t, 0.0, 0.0);
+    const Eigen::Vector3d p_WA(0.6 + 0.1 * t, 0.0, 2.5);
+    mission.waypoints.push_back({.p_WG = p_WG,
+                                 .yaw_WG = 0.0,
+                                 .p_WA = p_WA,
+                                 .tether_length = 1.1 * (p_WA - p_WG - outlet_G).norm(),
+                                 .time_s = t});
+  }
+  return mission;
+}
+
+Model TimedModel() {
+  SimConfig sim;
+  sim.tracking = TrackingMode::kTrajectory;
+  sim.max_sim_time_s = 200.0;
+  return MakeModel(RobotConfig{}, TetherConfig{}, sim);
+}
+
+TEST(Simulation, TrajectoryTrackingFollowsTheTimeLawAtCruise) {
+  const Mission mission = TimedMission();
+  const TimeLaw law(mission);
+  const Model model = TimedModel();
+  Simulation sim(model, mission);
+  EXPECT_EQ(sim.tracking(), TrackingMode::kTrajectory);
+  double uav_error = 0.0;
+  double length_error = 0.0;
+  double law_end = 0.0;
+  while (sim.Step() == SimStatus::kRunning) {
+    const std::optional<double> t = sim.law_time();
+    if (!t) continue;
+    law_end = *t;
+    // At cruise: past the law's first and before its last 5 s.
+    if (*t < 5.0 || *t > 25.0) continue;
+    const MissionState ref = law.At(*t);
+    uav_error = std::max(uav_error, (sim.uav().p_WA - ref.p_WA).norm());
+    length_error = std::max(length_error, std::abs(sim.winch().length - ref.tether_length));
+  }
+  const SimSummary s = sim.summary();
+  EXPECT_EQ(s.status, SimStatus::kCompleted) << s.message;
+  EXPECT_EQ(s.targets_reached, 16);
+  EXPECT_NEAR(law_end, 30.0 + model.sim.settle_time_s, 0.01);
+  EXPECT_LE(uav_error, 0.05);
+  EXPECT_LE(length_error, 0.02);
+  EXPECT_GT(uav_error, 0.0);
+}
+
+TEST(Simulation, AutoTrackingFollowsTheLawOnlyWhenTheMissionHasTimes) {
+  const Model model = MakeModel(RobotConfig{}, TetherConfig{}, SimConfig{});
+  EXPECT_EQ(Simulation(model, TimedMission()).tracking(), TrackingMode::kTrajectory);
+  EXPECT_EQ(Simulation(model, ShortMission()).tracking(), TrackingMode::kWaypoints);
+  try {
+    const Model timed = TimedModel();
+    Simulation refused(timed, ShortMission());
+    ADD_FAILURE() << "an untimed mission was tracked as a trajectory";
+  } catch (const InputError& error) {
+    EXPECT_STREQ(error.what(),
+                 "sim.tracking = trajectory: needs a mission with a time at every waypoint");
+  }
+}
+
+// Sends one UAV point once the law has run `after_s`.
+class CommandOnTheLaw final : public CommandSource {
+ public:
+  explicit CommandOnTheLaw(double after_s) : after_s_(after_s) {}
+  CommandPoll Poll() override {
+    CommandPoll poll;
+    const std::optional<double> t = sim_ ? sim_->law_time() : std::nullopt;
+    if (!sent_ && t && *t >= after_s_) {
+      poll.commands.push_back(ParseLiveCommand(R"({"uav": [1.5, 0.8, 2.5]})", "test", 1));
+      sent_ = true;
+    }
+    return poll;
+  }
+  const Simulation* sim_ = nullptr;
+
+ private:
+  double after_s_;
+  bool sent_ = false;
+};
+
+double EventValue(const std::vector<EventRow>& events, const std::string& name) {
+  for (const EventRow& e : events) {
+    if (e.event == name) return e.value;
+  }
+  return std::nan("");
+}
+
+TEST(Simulation, LiveCommandPausesTheLawWhichResumesWhereItPaused) {
+  CommandOnTheLaw commands(10.0);
+  SimulationOptions options;
+  options.commands = &commands;
+  const Model model = TimedModel();
+  Simulation sim(model, TimedMission(), std::move(options));
+  commands.sim_ = &sim;
+  std::vector<EventRow> events;
+  double frozen = NAN;
+  bool law_moved_while_paused = false;
+  while (sim.Step() == SimStatus::kRunning) {
+    for (EventRow& e : sim.TakeEvents()) {
+      if (e.event == "law_paused") frozen = e.value;
+      if (e.event == "law_resumed") frozen = NAN;
+      events.push_back(std::move(e));
+    }
+    if (!std::isnan(frozen) && *sim.law_time() != frozen) law_moved_while_paused = true;
+  }
+  for (EventRow& e : sim.TakeEvents()) events.push_back(std::move(e));
+  const double paused = EventValue(events, "law_paused");
+  const double resumed = EventValue(events, "law_resumed");
+  const double reached_at = [&] {
+    for (const EventRow& e : events) {
+      if (e.event == "live_target_reached") return e.t;
+    }
+    return std::nan("");
+  }();
+  EXPECT_NEAR(paused, 10.0, 0.06);
+  EXPECT_EQ(resumed, paused);
+  EXPECT_FALSE(law_moved_while_paused);
+  EXPECT_FALSE(std::isnan(reached_at));
+  EXPECT_EQ(sim.status(), SimStatus::kCompleted) << sim.summary().message;
+  EXPECT_EQ(sim.summary().targets_reached, 16);
+}
+
+// Bodies collide ------------------------------------------------------------------------------
+
+// A floor at z = 0 and a wall 0.3 m thick whose face is the plane x = 2, 6 m wide, 4 m high.
+maps::World WallWorld() {
+  std::vector<Eigen::Vector3d> occupied;
+  for (double x = -1.95; x < 5.0; x += 0.1) {
+    for (double y = -3.95; y < 4.0; y += 0.1) {
+      occupied.emplace_back(x, y, -0.05);
+      if (x > 2.0 && x < 2.3 && std::abs(y) < 3.0) {
+        for (double z = 0.05; z < 4.0; z += 0.1) occupied.emplace_back(x, y, z);
+      }
+    }
+  }
+  const maps::Box workspace{Eigen::Vector3d(-2, -4, 0), Eigen::Vector3d(5, 4, 5)};
+  return maps::MakeWorld(
+      maps::OccupancyMap::FromVoxels(0.1, occupied), std::nullopt, std::nullopt, workspace);
+}
+
+struct WallRun {
+  double max_x = -1e9;  ///< Largest x of the UAV's centre [m].
+  Eigen::Vector3d end = Eigen::Vector3d::Zero();
+  std::string events;
+};
+
+// The UAV sent from the platform at the origin to a point beyond the wall.
+WallRun FlyAtTheWall(bool body_contact, const Eigen::Vector3d& target) {
+  const maps::World world = WallWorld();
+  SimConfig sim;
+  sim.body_contact = body_contact;
+  sim.waypoint_timeout_s = 40.0;
+  sim.max_sim_time_s = 60.0;
+  RobotConfig robot;
+  robot.uav.cruise_speed = 0.5;
+  const Model model = MakeModel(robot, TetherConfig{}, sim, &world);
+  Mission mission;
+  mission.waypoints.push_back(
+      {.p_WG = {0, 0, 0}, .yaw_WG = 0.0, .p_WA = {1.0, 0.0, 2.0}, .tether_length = 2.0});
+  mission.waypoints.push_back(
+      {.p_WG = {0, 0, 0}, .yaw_WG = 0.0, .p_WA = target, .tether_length = 4.0});
+  Simulation run(model, mission);
+  WallRun out;
+  while (run.Step() == SimStatus::kRunning) out.max_x = std::max(out.max_x, run.uav().p_WA.x());
+  out.end = run.uav().p_WA;
+  for (const EventRow& e : run.TakeEvents()) out.events += e.event + "\n";
+  return out;
+}
+
+TEST(Simulation, UavSentThroughAWallStopsAtIt) {
+  const double radius = RobotConfig{}.uav.radius;
+  const WallRun run = FlyAtTheWall(true, {3.0, 0.0, 2.0});
+  EXPECT_LE(run.max_x, 2.0 - radius + 0.01);
+  EXPECT_GT(run.max_x, 2.0 - radius - 0.05);
+  EXPECT_NE(run.events.find("uav_contact_begin"), std::string::npos) << run.events;
+  // Without the collision geometry the same UAV flies into the wall (until its tether, which
+  // does collide, holds it).
+  EXPECT_GT(FlyAtTheWall(false, {3.0, 0.0, 2.0}).max_x, 2.0 - radius + 0.1);
+}
+
+TEST(Simulation, UavPushedAtAWallSlidesAlongIt) {
+  const double radius = RobotConfig{}.uav.radius;
+  const WallRun run = FlyAtTheWall(true, {3.0, 1.5, 2.0});
+  EXPECT_LE(run.max_x, 2.0 - radius + 0.01);
+  EXPECT_NEAR(run.end.x(), 2.0 - radius, 0.02);
+  // Pressed at the wall (its disturbance observer pushing against it), it slides most of the
+  // 1.5 m towards the point nearest its target.
+  EXPECT_GT(run.end.y(), 1.2);
+  EXPECT_LT(run.end.y(), 1.5 + 0.01);
+}
+
+// A floor at z = 0 and a box x in [2, 2.5], y in [-1, 1], 1 m high, given as the obstacles.
+maps::World BoxWorld() {
+  std::vector<Eigen::Vector3d> floor;
+  std::vector<Eigen::Vector3d> box;
+  for (double x = -1.95; x < 5.0; x += 0.1) {
+    for (double y = -2.95; y < 3.0; y += 0.1) {
+      floor.emplace_back(x, y, -0.05);
+      if (x > 2.0 && x < 2.5 && std::abs(y) < 1.0) {
+        for (double z = 0.05; z < 1.0; z += 0.1) box.emplace_back(x, y, z);
+      }
+    }
+  }
+  std::vector<Eigen::Vector3d> all = floor;
+  all.insert(all.end(), box.begin(), box.end());
+  const maps::Box workspace{Eigen::Vector3d(-2, -3, 0), Eigen::Vector3d(5, 3, 4)};
+  return maps::MakeWorld(maps::OccupancyMap::FromVoxels(0.1, all),
+                         maps::OccupancyMap::FromVoxels(0.1, box),
+                         maps::OccupancyMap::FromVoxels(0.1, floor),
+                         workspace);
+}
+
+// The UGV sent from the origin through the box (heading along x), the UAV hovering over the
+// start; the largest x its pose point reaches.
+double DriveAtTheBox(bool body_contact) {
+  const maps::World world = BoxWorld();
+  SimConfig sim;
+  sim.body_contact = body_contact;
+  sim.waypoint_timeout_s = 20.0;
+  RobotConfig robot;
+  robot.ugv.cruise_speed = 0.3;
+  const Model model = MakeModel(robot, TetherConfig{}, sim, &world);
+  Mission mission;
+  mission.waypoints.push_back(
+      {.p_WG = {0, 0, 0}, .yaw_WG = 0.0, .p_WA = {0.3, 0.0, 2.5}, .tether_length = 1.5});
+  mission.waypoints.push_back(
+      {.p_WG = {4, 0, 0}, .yaw_WG = 0.0, .p_WA = {0.3, 0.0, 2.5}, .tether_length = 5.0});
+  Simulation run(model, mission);
+  double max_x = -1e9;
+  while (run.Step() == SimStatus::kRunning) max_x = std::max(max_x, run.ugv().p_WG.x());
+  return max_x;
+}
+
+TEST(Simulation, UgvDrivenAtABoxStopsAtIt) {
+  // The body's front is half its length ahead of the pose point.
+  const double front = 0.5 * RobotConfig{}.ugv.body_size.x();
+  const double max_x = DriveAtTheBox(true);
+  EXPECT_LE(max_x, 2.0 - front);
+  EXPECT_GT(max_x, 2.0 - front - 0.03);
+  // Without the collision geometry it drives into the box.
+  EXPECT_GT(DriveAtTheBox(false), 2.0 - front + 0.1);
 }
 
 }  // namespace

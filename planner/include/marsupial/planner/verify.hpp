@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@ struct VerifyWaypoint {
   double yaw_WG = 0.0;                             ///< UGV heading [rad].
   Eigen::Vector3d p_WA = Eigen::Vector3d::Zero();  ///< UAV [m].
   double tether_length = 0.0;                      ///< [m].
+  std::optional<double> time_s{};                  ///< Planned arrival time [s].
 };
 
 /// What is required and how densely it is checked.
@@ -72,7 +74,9 @@ struct VerifyReport {
 /// the straight outlet-to-UAV distance. Clearances are searched up to 0.8 m. A distance field of
 /// the same obstacles, when given, only saves time: its exact node distances bound the true ones,
 /// so states it proves farther than the smallest clearance so far are not searched; the report is
-/// the same. Precondition: waypoints not empty.
+/// the same. When every waypoint has a time, the states between waypoints are the mission's time
+/// law (TimeLaw) at evenly spaced times, else straight segments. Precondition: waypoints not
+/// empty; timed waypoints make a TimeLaw.
 VerifyReport VerifyPath(const std::vector<VerifyWaypoint>& waypoints,
                         const maps::OccupancyMap& obstacles,
                         const VerifyOptions& options,

@@ -24,13 +24,18 @@ struct UavState {
 enum class UavMode {
   kPosition,  ///< Go to `p_WA`, cruising at most `speed`.
   kVelocity,  ///< Hold the velocity `v_WA`.
+  /// Follow a reference moving along `p_WA` with velocity `v_WA` and acceleration `a_WA`, fed
+  /// forward; the speed limit is the UAV's max_speed, not `speed`.
+  kTrajectory,
 };
 
 /// What the tracker asks of the UAV.
 struct UavCommand {
   UavMode mode = UavMode::kPosition;
   Eigen::Vector3d p_WA = Eigen::Vector3d::Zero();  ///< Target position [m] (kPosition).
-  Eigen::Vector3d v_WA = Eigen::Vector3d::Zero();  ///< Target velocity [m/s] (kVelocity).
+  /// Target velocity [m/s] (kVelocity, kTrajectory).
+  Eigen::Vector3d v_WA = Eigen::Vector3d::Zero();
+  Eigen::Vector3d a_WA = Eigen::Vector3d::Zero();  ///< Target acceleration [m/s^2] (kTrajectory).
   double yaw = 0.0;                                ///< Target heading [rad].
   double speed = 0.15;                             ///< Cruise speed [m/s].
 };
@@ -63,11 +68,20 @@ struct UgvState {
   double yaw_rate = 0.0;                           ///< [rad/s].
 };
 
+/// How the UGV is commanded.
+enum class UgvMode {
+  kPosition,    ///< Go to `p_WG` and `yaw`, cruising at most `speed`.
+  kTrajectory,  ///< Follow a reference at `p_WG`, `yaw` moving at `v_WG`, `yaw_rate`, fed forward.
+};
+
 /// What the tracker asks of the UGV.
 struct UgvCommand {
+  UgvMode mode = UgvMode::kPosition;
   Eigen::Vector2d p_WG = Eigen::Vector2d::Zero();  ///< Target position [m].
   double yaw = 0.0;                                ///< Target heading [rad].
-  double speed = 0.07;                             ///< Cruise speed [m/s].
+  double speed = 0.07;                             ///< Cruise speed [m/s] (kPosition).
+  Eigen::Vector2d v_WG = Eigen::Vector2d::Zero();  ///< Reference velocity [m/s] (kTrajectory).
+  double yaw_rate = 0.0;                           ///< Reference turn rate [rad/s] (kTrajectory).
 };
 
 /// Velocity command of the holonomic base; the simulator applies speed and acceleration limits.
@@ -96,6 +110,14 @@ class WinchController {
   virtual ~WinchController() = default;
   /// The payout rate to command [m/s].
   virtual double Update(const WinchState& state, double target_length, double dt) = 0;
+  /// The payout rate to command [m/s] for a target length moving at `target_rate` [m/s]; by
+  /// default the target's rate fed forward plus Update's correction.
+  virtual double Track(const WinchState& state,
+                       double target_length,
+                       double target_rate,
+                       double dt) {
+    return target_rate + Update(state, target_length, dt);
+  }
 };
 
 /// The default cascaded UAV controller: position -> velocity -> acceleration (with a

@@ -34,8 +34,9 @@ struct SimSummary {
   int targets_reached = 0;
   int targets_missed = 0;
   TetherBackend backend = TetherBackend::kOde;
-  double step_s = 0.0;  ///< Physics step [s].
-  long long steps = 0;  ///< Physics steps taken.
+  TrackingMode tracking = TrackingMode::kWaypoints;  ///< The tracking used (kAuto resolved).
+  double step_s = 0.0;                               ///< Physics step [s].
+  long long steps = 0;                               ///< Physics steps taken.
   /// Shortest step the tether backend took [s]: step_s, or shorter sub-steps of the exact
   /// backend where the tether's tension needed them.
   double tether_step_min_s = 0.0;
@@ -63,7 +64,8 @@ struct SimulationOptions {
 /// One run: build, then Step until the status is not kRunning.
 class Simulation {
  public:
-  /// Builds the world. Throws InputError for an invalid mission or an unavailable backend.
+  /// Builds the world. Throws InputError for an invalid mission, an unavailable backend, or
+  /// trajectory tracking of a mission without times (or whose times do not make a TimeLaw).
   Simulation(const Model& model, const Mission& mission, SimulationOptions options = {});
   ~Simulation();
   Simulation(const Simulation&) = delete;
@@ -82,6 +84,11 @@ class Simulation {
   WinchState winch() const;
   /// Waypoint being tracked (== waypoints when done).
   int waypoint() const;
+  /// The tracking this run uses (kAuto resolved).
+  TrackingMode tracking() const;
+  /// Trajectory tracking: the time of the law now [s], from when waypoint 0 was reached;
+  /// nothing before that and when tracking waypoints.
+  std::optional<double> law_time() const;
   UavRow uav_row() const;
   UgvRow ugv_row() const;
   /// Every joint of the tether, hanging and coiled, joint 0 at the UAV.
