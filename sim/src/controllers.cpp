@@ -10,7 +10,7 @@ namespace marsupial::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kMaxTilt = 0.5;  // [rad] largest commanded tilt.
+constexpr double kMaxTilt = 0.7;  // [rad] largest commanded tilt (40 degrees).
 
 double WrapAngle(double a) { return std::remainder(a, 2.0 * kPi); }
 

@@ -288,8 +288,12 @@ Simulation::Impl::Impl(const Model& m, const Mission& mission_in, SimulationOpti
   const int free = std::min<int>(model.tether.initial_free_elements,
                                  static_cast<int>(layout.element_lengths.size()));
   const double distance = (uav.p_WA - Outlet()).norm();
+  // A UAV airborne at the start of a time law holds the law's first length (when it reaches).
+  const bool law_length = law && !on_platform && first.tether_length >= distance &&
+                          first.tether_length >= layout.joint_arc[free];
   initial_length = options.deployed_length.value_or(
-      std::max(layout.joint_arc[free], model.sim.rtta_k * distance));
+      law_length ? first.tether_length
+                 : std::max(layout.joint_arc[free], model.sim.rtta_k * distance));
   max_length =
       std::min({model.tether.max_length, model.robot.winch.capacity, layout.total_length()});
   min_length = std::min(layout.joint_arc[free], initial_length);
