@@ -30,8 +30,10 @@ constexpr int kDivergencePollSteps = 10;
 constexpr double kObstacleQueryRange = 1.0;  // [m]
 constexpr double kMaxGroundStep = 0.1;       // [m] larger height changes are holes in the map.
 constexpr double kEpisodeHold = 0.5;         // [s] a condition false this long ends its episode.
-constexpr double kUgvContact = 0.01;         // [m] a UGV body this near an obstacle touches it.
-constexpr double kUgvGradientStep = 0.01;    // [m] finite differences of the UGV's clearance.
+// A time law starts once every robot is within this share of its tolerance at waypoint 0.
+constexpr double kLawStartTolerance = 0.1;
+constexpr double kUgvContact = 0.01;       // [m] a UGV body this near an obstacle touches it.
+constexpr double kUgvGradientStep = 0.01;  // [m] finite differences of the UGV's clearance.
 // The UGV body's clearance is measured only this near an obstacle [m].
 constexpr double kUgvClearanceRange = 0.3;
 
@@ -127,6 +129,8 @@ struct Simulation::Impl {
   void Track();
   void TrackLaw();
   void JudgeWaypoints(bool final);
+  bool Within(double e_uav, double e_ugv, double e_len) const;
+  bool ServeLiveCommand();
   void ResolveUavContact();
   Eigen::Vector2d HeldOutOfObstacles(const Eigen::Vector2d& v, double step);
   double UgvBodyClearance(const Eigen::Vector3d& p_WG, double yaw) const;
@@ -206,7 +210,7 @@ struct Simulation::Impl {
   bool law_running = false;
   bool law_paused = false;
   double law_t = 0.0;
-  double law_pause_start = 0.0;
+  double live_end = 0.0;  // When the last live command ended [s].
   MissionState ref;
   double target_rate = 0.0;
 
@@ -631,23 +635,13 @@ void Simulation::Impl::Track() {
     TrackLaw();
     return;
   }
+  if (ServeLiveCommand()) return;
   const double e_uav = (uav.p_WA - uav_command.p_WA).norm();
   const double e_ugv = (ugv.p_WG.head<2>() - ugv_command.p_WG).norm();
   const double e_len = std::abs(winch.length - target_length);
-  const bool at_target = e_uav <= model.sim.uav_tolerance && e_ugv <= model.sim.ugv_tolerance &&
-                         e_len <= model.sim.tether_tolerance;
-  const bool live = live_uav || live_ugv || live_length;
-  if (live) {
-    if (at_target || t - live_start > model.sim.waypoint_timeout_s) {
-      Emit(at_target ? "live_target_reached" : "live_target_missed", wp, e_uav);
-      live_uav.reset();
-      live_ugv.reset();
-      live_length.reset();
-      wp_start = t;
-    }
-    return;
-  }
-  if (at_target) {
+  // A time law starts from its first waypoint closely held, not from the edge of its tolerance.
+  const double scale = law && wp == 0 ? 1.0 / kLawStartTolerance : 1.0;
+  if (Within(scale * e_uav, scale * e_ugv, scale * e_len)) {
     Emit("waypoint_reached", wp, e_uav);
     ++reached;
   } else if (t - wp_start > model.sim.waypoint_timeout_s) {
@@ -670,6 +664,29 @@ void Simulation::Impl::Track() {
   if (wp >= n) Finish(SimStatus::kCompleted, "");
 }
 
+bool Simulation::Impl::Within(double e_uav, double e_ugv, double e_len) const {
+  return e_uav <= model.sim.uav_tolerance && e_ugv <= model.sim.ugv_tolerance &&
+         e_len <= model.sim.tether_tolerance;
+}
+
+// Tracks a live command while there is one: true then; once it is reached or timed out it ends.
+bool Simulation::Impl::ServeLiveCommand() {
+  if (!live_uav && !live_ugv && !live_length) return false;
+  const double e_uav = (uav.p_WA - uav_command.p_WA).norm();
+  const bool at_target = Within(e_uav,
+                                (ugv.p_WG.head<2>() - ugv_command.p_WG).norm(),
+                                std::abs(winch.length - target_length));
+  if (at_target || t - live_start > model.sim.waypoint_timeout_s) {
+    Emit(at_target ? "live_target_reached" : "live_target_missed", wp, e_uav);
+    live_uav.reset();
+    live_ugv.reset();
+    live_length.reset();
+    live_end = t;
+    wp_start = t;
+  }
+  return true;
+}
+
 void Simulation::Impl::JudgeWaypoints(bool final) {
   const int n = static_cast<int>(mission.waypoints.size());
   const double half = 0.5 * model.sim.arrival_window_s;
@@ -679,8 +696,7 @@ void Simulation::Impl::JudgeWaypoints(bool final) {
     const double e_uav = (uav.p_WA - w.p_WA).norm();
     const double e_ugv = (ugv.p_WG.head<2>() - w.p_WG.head<2>()).norm();
     const double e_len = std::abs(winch.length - w.tether_length);
-    if (e_uav <= model.sim.uav_tolerance && e_ugv <= model.sim.ugv_tolerance &&
-        e_len <= model.sim.tether_tolerance) {
+    if (Within(e_uav, e_ugv, e_len)) {
       Emit("waypoint_reached", wp, e_uav);
       ++reached;
     } else if (final || law_t > *w.time_s + half) {
@@ -697,32 +713,17 @@ void Simulation::Impl::JudgeWaypoints(bool final) {
 }
 
 void Simulation::Impl::TrackLaw() {
-  const bool live = live_uav || live_ugv || live_length;
-  if (live) {
-    if (!law_paused) {
-      law_paused = true;
-      Emit("law_paused", wp, law_t);
-    }
-    const double e_uav = (uav.p_WA - uav_command.p_WA).norm();
-    const double e_ugv = (ugv.p_WG.head<2>() - ugv_command.p_WG).norm();
-    const double e_len = std::abs(winch.length - target_length);
-    const bool at_target = e_uav <= model.sim.uav_tolerance && e_ugv <= model.sim.ugv_tolerance &&
-                           e_len <= model.sim.tether_tolerance;
-    if (at_target || t - live_start > model.sim.waypoint_timeout_s) {
-      Emit(at_target ? "live_target_reached" : "live_target_missed", wp, e_uav);
-      live_uav.reset();
-      live_ugv.reset();
-      live_length.reset();
-      law_pause_start = t;
-    }
-    return;
+  if ((live_uav || live_ugv || live_length) && !law_paused) {
+    law_paused = true;
+    Emit("law_paused", wp, law_t);
   }
+  if (ServeLiveCommand()) return;
   if (law_paused) {
     // Back to where the law paused, then on from there.
-    const bool back = (uav.p_WA - ref.p_WA).norm() <= model.sim.uav_tolerance &&
-                      (ugv.p_WG.head<2>() - ref.p_WG.head<2>()).norm() <= model.sim.ugv_tolerance &&
-                      std::abs(winch.length - ref.tether_length) <= model.sim.tether_tolerance;
-    if (!back && t - law_pause_start <= model.sim.waypoint_timeout_s) return;
+    const bool back = Within((uav.p_WA - ref.p_WA).norm(),
+                             (ugv.p_WG.head<2>() - ref.p_WG.head<2>()).norm(),
+                             std::abs(winch.length - ref.tether_length));
+    if (!back && t - live_end <= model.sim.waypoint_timeout_s) return;
     law_paused = false;
     Emit("law_resumed", wp, law_t);
     return;
