@@ -31,6 +31,7 @@ void WriteSummaryFile(const std::filesystem::path& path, const SummaryFile& file
       {"steps", s.steps},
       {"tether_step_min", s.tether_step_min_s},
       {"winch_mode", std::string(EnumName(file.winch_mode))},
+      {"tracking", std::string(EnumName(s.tracking))},
       {"build", internal::BuildJson(file.build)},
   };
   WriteFileAtomically(path, j.dump(2) + "\n");
@@ -53,6 +54,7 @@ SummaryFile ReadSummaryFile(const std::filesystem::path& path) {
   s.steps = static_cast<long long>(j.Number("steps"));
   s.tether_step_min_s = j.Number("tether_step_min");
   file.winch_mode = j.Enum<WinchMode>("winch_mode");
+  s.tracking = j.Enum<TrackingMode>("tracking");
   file.build = j.Build();
   return file;
 }

@@ -68,7 +68,8 @@ fs::path MakeFolder(const std::string& name) {
         R"({"schema": "marsupial-summary/1", "status": "completed", "message": "",
             "sim_time": 1.0, "wall_time": 0.5, "real_time_factor": 2.0, "targets_reached": 1,
             "targets_missed": 0, "targets_total": 1, "backend": "ode", "step": 0.001,
-            "steps": 1000, "tether_step_min": 0.001, "winch_mode": "ptr"})");
+            "steps": 1000, "tether_step_min": 0.001, "winch_mode": "ptr",
+            "tracking": "waypoints"})");
   return dir;
 }
 

@@ -26,6 +26,7 @@ TEST(SummaryFile, ReadsBackWhatItWrote) {
   file.summary.backend = TetherBackend::kExact;
   file.summary.steps = 12500;
   file.winch_mode = WinchMode::kPtr;
+  file.summary.tracking = TrackingMode::kTrajectory;
   file.build = {.version = "9.9", .build_type = "Debug", .revision = "abc"};
   WriteSummaryFile(path, file);
 
@@ -44,6 +45,7 @@ TEST(SummaryFile, ReadsBackWhatItWrote) {
   EXPECT_EQ(back.summary.steps, 12500);
   EXPECT_EQ(back.summary.backend, TetherBackend::kExact);
   EXPECT_EQ(back.winch_mode, WinchMode::kPtr);
+  EXPECT_EQ(back.summary.tracking, TrackingMode::kTrajectory);
   EXPECT_EQ(back.build.revision, "abc");
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,7 +66,9 @@ struct VerifyReport {
 /// the straight outlet-to-UAV distance. Clearances are searched up to 0.8 m. A distance field of
 /// the same obstacles, when given, only saves time: its exact node distances bound the true ones,
 /// so states it proves farther than the smallest clearance so far are not searched; the report is
-/// the same. Precondition: waypoints not empty.
+/// the same. When every waypoint has a time, the states between waypoints are the mission's time
+/// law (TimeLaw) at evenly spaced times, else straight segments. Precondition: waypoints not
+/// empty; timed waypoints make a TimeLaw.
 VerifyReport VerifyPath(const std::vector<Waypoint>& waypoints,
                         const maps::OccupancyMap& obstacles,
                         const VerifyOptions& options,

@@ -15,6 +15,9 @@ enum class SimEvent {
   kStart,
   kTakeoff,
   kAirborne,
+  kLawStart,
+  kLawPaused,
+  kLawResumed,
   kWaypointReached,
   kWaypointMissed,
   kLiveTargetReached,
@@ -43,10 +46,13 @@ namespace marsupial {
 template <>
 struct EnumNames<sim::SimEvent> {
   using E = sim::SimEvent;
-  static constexpr std::array<std::pair<E, std::string_view>, 22> kNames{{
+  static constexpr std::array<std::pair<E, std::string_view>, 25> kNames{{
       {E::kStart, "start"},
       {E::kTakeoff, "takeoff"},
       {E::kAirborne, "airborne"},
+      {E::kLawStart, "law_start"},
+      {E::kLawPaused, "law_paused"},
+      {E::kLawResumed, "law_resumed"},
       {E::kWaypointReached, "waypoint_reached"},
       {E::kWaypointMissed, "waypoint_missed"},
       {E::kLiveTargetReached, "live_target_reached"},
