@@ -25,11 +25,14 @@ marsupial_module(eval
     src/metrics.cpp
     src/metrics_json.cpp
     src/paper_tables.cpp
+    src/plan_reference.cpp
     src/report.cpp
     src/report_data.cpp
     src/run_folder.cpp
     src/statistics.cpp
     src/tether_shape.cpp
+    src/ugv_body_clearance.cpp
+    src/validation.cpp
     ${report_assets}
   PUBLIC_DEPS marsupial::mission marsupial::catenary marsupial::maps Eigen3::Eigen
   PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)

@@ -4,6 +4,7 @@ marsupial_module(mission
   SOURCES
     src/atomic_file.cpp
     src/box3.cpp
+    src/eval_config.cpp
     src/field_check.cpp
     src/goal_config.cpp
     src/input_error.cpp

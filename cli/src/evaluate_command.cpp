@@ -53,7 +53,8 @@ ExitCode RunEvaluate(const EvaluateFlags& flags) {
     std::cout << eval::FormatMetricsTable(e.metrics, e.outcome);
     if (paper) std::cout << "\n" << eval::FormatPaperComparison(e.metrics.paper, *paper);
   }
-  return e.outcome.ok ? ExitCode::kSuccess : ExitCode::kExpectedFailure;
+  return e.outcome.ok && e.metrics.validation.validated ? ExitCode::kSuccess
+                                                        : ExitCode::kExpectedFailure;
 }
 
 }  // namespace

@@ -289,8 +289,9 @@ ExitCode RunAll(const RunFlags& flags) {
   std::cout << eval::FormatMetricsTable(evaluation.metrics, evaluation.outcome);
   std::cout << "run folder: " << dir.string() << " (report: " << (dir / "report.html").string()
             << ")\n";
-  return evaluation.outcome.ok && !evaluation.outcome.failed ? ExitCode::kSuccess
-                                                             : ExitCode::kExpectedFailure;
+  const bool passed = evaluation.outcome.ok && !evaluation.outcome.failed &&
+                      evaluation.metrics.validation.validated;
+  return passed ? ExitCode::kSuccess : ExitCode::kExpectedFailure;
 }
 
 }  // namespace

@@ -21,8 +21,11 @@ std::string Value(double v, int digits) {
 EvaluationSetup MakeEvaluationSetup(const Scenario& scenario, const Mission& mission) {
   EvaluationSetup setup;
   for (const Waypoint& w : mission.waypoints) {
-    setup.waypoints.push_back(
-        {.p_WG = w.p_WG, .yaw_WG = w.yaw_WG, .p_WA = w.p_WA, .tether_length = w.tether_length});
+    setup.waypoints.push_back({.p_WG = w.p_WG,
+                               .yaw_WG = w.yaw_WG,
+                               .p_WA = w.p_WA,
+                               .tether_length = w.tether_length,
+                               .time_s = w.time_s});
   }
   setup.p_GO = scenario.robot.winch.p_GO;
   setup.ugv_body_size = scenario.robot.ugv.body_size;
@@ -31,6 +34,10 @@ EvaluationSetup MakeEvaluationSetup(const Scenario& scenario, const Mission& mis
   setup.uav_clearance = scenario.robot.uav.clearance;
   setup.ugv_clearance = scenario.robot.ugv.clearance;
   setup.tether_clearance = scenario.tether.clearance;
+  setup.uav_radius = scenario.robot.uav.radius;
+  setup.tether_contact_distance = scenario.tether.joint_radius;
+  setup.max_tension = scenario.tether.max_tension;
+  setup.eval = scenario.eval;
   return setup;
 }
 
@@ -57,6 +64,13 @@ RunOutcome MakeRunOutcome(const RunFolder& run, const Metrics& metrics) {
     outcome.reason = fmt::format("{} of {} targets reached", p.targets_reached, p.targets_total);
   }
   return outcome;
+}
+
+std::string FormatVerdict(const Validation& v) {
+  if (v.validated) return "validated: the run kept to what its plan was checked for\n";
+  std::string out = fmt::format("not validated ({} reason(s)):\n", v.reasons.size());
+  for (const std::string& reason : v.reasons) out += "  " + reason + "\n";
+  return out;
 }
 
 std::string FormatMetricsTable(const Metrics& m, const RunOutcome& outcome) {
@@ -120,7 +134,36 @@ std::string FormatMetricsTable(const Metrics& m, const RunOutcome& outcome) {
   out << "events:";
   for (const auto& [kind, count] : m.events) out << " " << kind << "=" << count;
   out << "\n";
+  const Validation& v = m.validation;
+  out << "validation\n";
+  if (v.clearance.measured) {
+    const auto clearance = [&](const char* name, const BodyClearance& c) {
+      row(name, Value(c.min_m, 3) + " / " + Value(c.required_m, 3), "m, exact / required");
+    };
+    clearance("uav clearance", v.clearance.uav);
+    clearance("ugv body clearance", v.clearance.ugv);
+    clearance("tether clearance", v.clearance.tether);
+  }
+  row("contact episodes uav / ugv / tether",
+      fmt::format(
+          "{} / {} / {}", v.contacts.uav.count, v.contacts.ugv.count, v.contacts.tether.count),
+      "");
+  const char* against = v.tracking.timed ? "time law" : "waypoint ends";
+  row(fmt::format("uav tracking max ({})", against), Value(v.tracking.uav.max, 3), "m");
+  row(fmt::format("ugv tracking max ({})", against), Value(v.tracking.ugv.max, 3), "m");
+  row(fmt::format("length tracking max ({})", against), Value(v.tracking.length.max, 3), "m");
+  row("tether vs planned catenary, max", Value(v.catenary_deviation.planned_max.max, 3), "m");
+  row("tether vs catenary through ends, max",
+      Value(v.catenary_deviation.through_ends_max.max, 3),
+      "m");
+  if (v.tension_uav.planned) {
+    row("tension at the UAV vs plan, median / max",
+        Value(100.0 * v.tension_uav.relative_error.median, 1) + " / " +
+            Value(100.0 * v.tension_uav.relative_error.max, 1),
+        "%");
+  }
   if (!outcome.ok || outcome.failed) out << "not ok: " << outcome.reason << "\n";
+  out << FormatVerdict(v);
   return out.str();
 }
 
@@ -135,6 +178,9 @@ Evaluation EvaluateRunFolder(const std::filesystem::path& dir, const maps::World
   const double sim_time = run.summary ? run.summary->sim_time_s : NAN;
   e.metrics =
       ComputeMetrics(run.recording, MakeEvaluationSetup(run.config, run.mission), world, sim_time);
+  if (run.summary) {
+    AddSimulationStatus(run.summary->status, run.summary->message, &e.metrics.validation);
+  }
   e.outcome = MakeRunOutcome(run, e.metrics);
   WriteFileAtomically(dir / "metrics.json", FormatMetricsJson(e.metrics, e.outcome));
   const std::string data = BuildReportData(run, e.metrics, e.outcome, world);

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "marsupial/catenary/solver.hpp"
+#include "marsupial/eval/plan_reference.hpp"
 #include "marsupial/eval/tether_shape.hpp"
 #include "marsupial/maps/world.hpp"
 
@@ -64,22 +65,6 @@ std::size_t ActiveWaypoint(const std::vector<double>& t_end, double t) {
     if (std::isnan(t_end[k]) || t_end[k] >= t) return k;
   }
   return t_end.size();
-}
-
-catenary::Catenary PlannedCatenary(const PlannedWaypoint& w, const EvaluationSetup& setup) {
-  const double c = std::cos(w.yaw_WG);
-  const double s = std::sin(w.yaw_WG);
-  const Eigen::Vector3d p_WO = w.p_WG + Eigen::Vector3d(c * setup.p_GO.x() - s * setup.p_GO.y(),
-                                                        s * setup.p_GO.x() + c * setup.p_GO.y(),
-                                                        setup.p_GO.z());
-  catenary::CatenaryProblem problem{.p_WO = p_WO,
-                                    .p_WA = w.p_WA,
-                                    .length = std::max(w.tether_length, 1e-6),
-                                    .weight_per_length = setup.weight_per_length};
-  if (setup.ground_z && p_WO.z() >= *setup.ground_z && w.p_WA.z() >= *setup.ground_z) {
-    problem.ground_z = setup.ground_z;
-  }
-  return catenary::SolveCatenary(problem);
 }
 
 PaperMetrics ComputePaperMetrics(const Recording& recording,
@@ -343,6 +328,7 @@ Metrics ComputeMetrics(const Recording& recording,
   if (world != nullptr) m.min_dist = ComputeClearances(recording, setup, *world);
   m.plan = ComparePlan(recording, setup, t_end, reached);
   m.tension = ComputeTension(recording);
+  m.validation = ValidateRun(recording, setup, world, m.paper, m.plan);
   for (const Event& event : recording.events) ++m.events[event.kind];
   return m;
 }

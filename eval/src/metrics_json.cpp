@@ -38,7 +38,7 @@ ordered_json RunJson(const RunOutcome& outcome) {
 
 ordered_json Head(const RunOutcome& outcome) {
   ordered_json j;
-  j["schema"] = "marsupial-metrics/1";
+  j["schema"] = "marsupial-metrics/2";
   j["ok"] = outcome.ok && !outcome.failed;
   j["failed_stage"] =
       outcome.failed ? ordered_json(ToString(outcome.stage)) : ordered_json(nullptr);
@@ -78,6 +78,70 @@ ordered_json Waypoints(const std::vector<WaypointComparison>& waypoints) {
                       {"rows", rows}};
 }
 
+ordered_json ClearanceJson(const ValidationClearances& c) {
+  const auto body = [](const BodyClearance& b) {
+    return ordered_json{
+        {"min_m", Number(b.min_m)}, {"required_m", Number(b.required_m)}, {"t_s", Number(b.t_s)}};
+  };
+  if (!c.measured) {
+    return ordered_json{{"measured", false}, {"reason", "no map: flat ground without obstacles"}};
+  }
+  return ordered_json{{"measured", true},
+                      {"search_cap_m", kValidationSearchCap},
+                      {"uav", body(c.uav)},
+                      {"ugv", body(c.ugv)},
+                      {"tether", body(c.tether)}};
+}
+
+ordered_json ContactsJson(const Contacts& c) {
+  const auto episodes = [](const ContactEpisodes& e) {
+    return ordered_json{{"episodes", e.count},
+                        {"first_t_s", Number(e.first_t_s)},
+                        {"duration_s", Number(e.duration_s)}};
+  };
+  return ordered_json{
+      {"uav", episodes(c.uav)}, {"ugv", episodes(c.ugv)}, {"tether", episodes(c.tether)}};
+}
+
+ordered_json TrackingJson(const Tracking& t) {
+  return ordered_json{
+      {"against", t.timed ? "time_law" : "waypoint_ends"},
+      {"judged", t.timed},
+      {"uav", Stats(t.uav, "m")},
+      {"ugv", Stats(t.ugv, "m")},
+      {"length", Stats(t.length, "m")},
+      {"limits",
+       {{"uav_m", t.uav_limit_m}, {"ugv_m", t.ugv_limit_m}, {"length_m", t.length_limit_m}}}};
+}
+
+ordered_json ValidationJson(const Validation& v) {
+  const CatenaryDeviation& d = v.catenary_deviation;
+  const TensionComparison& t = v.tension_uav;
+  return ordered_json{
+      {"validated", v.validated},
+      {"reasons", v.reasons},
+      {"law_start_s", Number(v.law_start_s)},
+      {"clearance", ClearanceJson(v.clearance)},
+      {"contacts", ContactsJson(v.contacts)},
+      {"tracking", TrackingJson(v.tracking)},
+      {"catenary_deviation",
+       {{"frames", d.t.size()},
+        {"planned", {{"mean", Stats(d.planned_mean, "m")}, {"max", Stats(d.planned_max, "m")}}},
+        {"through_ends",
+         {{"mean", Stats(d.through_ends_mean, "m")}, {"max", Stats(d.through_ends_max, "m")}}}}},
+      {"tension_uav",
+       {{"measured", t.measured},
+        {"planned", t.planned},
+        {"relative_error",
+         {{"median", Number(t.relative_error.median)},
+          {"max", Number(t.relative_error.max)},
+          {"count", t.relative_error.count},
+          {"unit", "-"}}},
+        {"max_n", Number(t.max_n)},
+        {"t_max_s", Number(t.t_max_s)},
+        {"limit_n", t.limit_n ? Number(*t.limit_n) : ordered_json(nullptr)}}}};
+}
+
 }  // namespace
 
 const char* ToString(RunStage stage) {
@@ -96,6 +160,7 @@ const char* ToString(RunStage stage) {
 
 std::string FormatMetricsJson(const Metrics& m, const RunOutcome& outcome) {
   ordered_json j = Head(outcome);
+  j["validation"] = ValidationJson(m.validation);
   const PaperMetrics& p = m.paper;
   j["paper"] = ordered_json{
       {"sim_time", Figure(p.sim_time, "s")},
@@ -145,6 +210,13 @@ std::string FormatMetricsJson(const Metrics& m, const RunOutcome& outcome) {
   return j.dump(2) + "\n";
 }
 
-std::string FormatFailureJson(const RunOutcome& outcome) { return Head(outcome).dump(2) + "\n"; }
+std::string FormatFailureJson(const RunOutcome& outcome) {
+  ordered_json j = Head(outcome);
+  j["validation"] = ordered_json{
+      {"validated", false},
+      {"reasons",
+       {std::string("stage ") + ToString(outcome.stage) + " failed: " + outcome.reason}}};
+  return j.dump(2) + "\n";
+}
 
 }  // namespace marsupial::eval

@@ -343,6 +343,33 @@ json Graphs(const RunFolder& run, const Metrics& m, const EvaluationSetup& setup
               m.cat_error.t,
               json::array({Series("cat_error", kTether, m.cat_error.perpendicular_series)})));
   }
+  const CatenaryDeviation& dev = m.validation.catenary_deviation;
+  if (!dev.t.empty()) {
+    graphs.push_back(Graph(
+        "cat_deviation",
+        "largest distance of the hanging joints (not those on the ground) to "
+        "the planned catenary and to the catenary through the simulated ends",
+        "m",
+        dev.t,
+        json::array({Series("to the planned catenary", kPlan, dev.planned_series),
+                     Series("through the simulated ends", kTether, dev.through_ends_series)})));
+  }
+  const TensionComparison& tension = m.validation.tension_uav;
+  if (tension.measured) {
+    json series = json::array({Series("simulated", kTether, tension.simulated_n)});
+    if (tension.planned) series.push_back(Series("planned", kPlan, tension.planned_n, true));
+    json hlines = json::array();
+    if (tension.limit_n) {
+      hlines.push_back(
+          json{{"label", "tether.max_tension"}, {"value", *tension.limit_n}, {"color", "#d98080"}});
+    }
+    graphs.push_back(Graph("tension_uav",
+                           "tether tension at the UAV, simulated and planned",
+                           "N",
+                           tension.t,
+                           std::move(series),
+                           std::move(hlines)));
+  }
   return graphs;
 }
 
@@ -491,6 +518,13 @@ std::string BuildReportData(const RunFolder& run,
                             const maps::World* world) {
   const EvaluationSetup setup = MakeEvaluationSetup(run.config, run.mission);
   json data = Head(outcome);
+  const Validation& v = metrics.validation;
+  data["verdict"] = {{"validated", v.validated},
+                     {"text",
+                      v.validated ? std::string("validated: the run kept to what its plan was "
+                                                "checked for")
+                                  : fmt::format("not validated ({} reason(s))", v.reasons.size())},
+                     {"reasons", v.reasons}};
   data["scene"] = Scene(run, setup, world);
   data["graphs"] = Graphs(run, metrics, setup);
   data["tables"] = Tables(metrics);
@@ -501,6 +535,9 @@ std::string BuildReportData(const RunFolder& run,
 
 void WriteFailureReport(const std::filesystem::path& dir, const RunOutcome& outcome) {
   json data = Head(outcome);
+  data["verdict"] = {{"validated", false},
+                     {"text", "not validated: the run stopped before it could be judged"},
+                     {"reasons", json::array({outcome.reason})}};
   data["tables"] =
       json::array({json{{"title", "Run"},
                         {"columns", {"stage", "reason"}},

@@ -15,6 +15,7 @@ void Scenario::Validate() const {
   detail::ValidatePart("planner", planner);
   detail::ValidatePart("optimizer", optimizer);
   detail::ValidatePart("sim", sim);
+  detail::ValidatePart("eval", eval);
 
   // The drum must hold the usable tether and the tether the simulator starts with.
   const double capacity = robot.winch.capacity;

@@ -25,6 +25,7 @@ void TetherConfig::Validate() const {
   RequirePositive("helix_radius", helix_radius);
   RequireNonNegative("clearance", clearance);
   RequireNonNegative("friction", friction);
+  if (max_tension) RequirePositive("max_tension", *max_tension);
 }
 
 }  // namespace marsupial

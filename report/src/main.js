@@ -360,6 +360,14 @@ function main() {
   const data = JSON.parse(document.getElementById('marsupial-data').textContent);
   const root = document.getElementById('app');
   root.appendChild(element('h1', { text: data.title || 'marsupial run' }));
+  if (data.verdict) {
+    const verdict = element('section', { id: 'verdict', class: data.verdict.validated ? 'verdict ok' : 'verdict failed' });
+    verdict.appendChild(element('h2', { text: data.verdict.text }));
+    const reasons = element('ul', { class: 'reasons' });
+    for (const reason of data.verdict.reasons || []) reasons.appendChild(element('li', { text: reason }));
+    verdict.appendChild(reasons);
+    root.appendChild(verdict);
+  }
   if (data.subtitle) root.appendChild(element('p', { class: 'subtitle', text: data.subtitle }));
   if (data.status) {
     root.appendChild(

@@ -4,6 +4,15 @@ marsupial_test(eval_metrics_test SOURCES metrics_test.cpp DEPS marsupial::eval L
 marsupial_test(eval_run_folder_test SOURCES run_folder_test.cpp DEPS marsupial::eval LABEL unit)
 marsupial_test(eval_tether_shape_test SOURCES tether_shape_test.cpp DEPS marsupial::eval LABEL unit)
 marsupial_test(eval_paper_tables_test SOURCES paper_tables_test.cpp DEPS marsupial::eval LABEL unit)
+marsupial_test(eval_plan_reference_test
+  SOURCES plan_reference_test.cpp
+  DEPS marsupial::eval
+  LABEL unit)
+# The verdict against verify's measure (planner) and the exact backend's tether (sim).
+marsupial_test(eval_validation_test
+  SOURCES validation_test.cpp
+  DEPS marsupial::eval marsupial::planner marsupial::sim
+  LABEL unit)
 
 # report.html of a whole run opened in headless Chromium (Debian chromium, from scripts/setup).
 if(TARGET marsupial)

@@ -14,7 +14,7 @@ foreach(name config.yaml plan.yaml plan.json mission.yaml summary.json uav.csv u
 endforeach()
 execute_process(
   COMMAND ${NODE} ${CHECKER} ${DIR}/run/report.html ${DIR}/report.png
-          --graphs uav_pos,ugv_pos,uav_vel,ugv_vel,tether_len,min_dist,cat_error
+          --graphs uav_pos,ugv_pos,uav_vel,ugv_vel,tether_len,min_dist,cat_error,cat_deviation,tension_uav
   RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "the report did not pass the browser check (status ${status})")

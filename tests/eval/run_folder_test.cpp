@@ -118,7 +118,7 @@ TEST(EvaluateRunFolder, WritesMetricsAndReport) {
   EXPECT_DOUBLE_EQ(e.metrics.paper.dist_uav, 1.0);
   EXPECT_DOUBLE_EQ(e.metrics.paper.tether_released, 1.0);
   const std::string metrics = Read(dir / "metrics.json");
-  EXPECT_NE(metrics.find(R"("schema": "marsupial-metrics/1")"), std::string::npos);
+  EXPECT_NE(metrics.find(R"("schema": "marsupial-metrics/2")"), std::string::npos);
   EXPECT_NE(metrics.find(R"("failed_stage": null)"), std::string::npos);
   EXPECT_NE(metrics.find(R"("unit": "m")"), std::string::npos);
   const std::string report = Read(dir / "report.html");

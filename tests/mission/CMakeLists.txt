@@ -1,4 +1,4 @@
-foreach(name atomic_file box3 goal_config input_error map_config mission mission_io
+foreach(name atomic_file box3 eval_config goal_config input_error map_config mission mission_io
              optimizer_config planner_config reference_queries robot_config scenario scenario_io
              sim_config start_config tether_config time_law)
   marsupial_test(mission_${name}_test SOURCES ${name}_test.cpp DEPS marsupial::mission LABEL unit)

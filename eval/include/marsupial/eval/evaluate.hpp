@@ -17,7 +17,10 @@ EvaluationSetup MakeEvaluationSetup(const Scenario& scenario, const Mission& mis
 /// The outcome of a read run: ok when the simulation completed with every target reached.
 RunOutcome MakeRunOutcome(const RunFolder& run, const Metrics& metrics);
 
-/// The metrics as a text table for a terminal (figures with units).
+/// The verdict for a terminal: "validated: ..." or "not validated" and one reason per line.
+std::string FormatVerdict(const Validation& validation);
+
+/// The metrics as a text table for a terminal (figures with units), the verdict last.
 std::string FormatMetricsTable(const Metrics& metrics, const RunOutcome& outcome);
 
 /// The report's data blob (schema in docs/report.md): 3D scene, graphs and tables. `world` may

@@ -11,6 +11,8 @@
 
 #include "marsupial/eval/recording.hpp"
 #include "marsupial/eval/statistics.hpp"
+#include "marsupial/eval/validation.hpp"
+#include "marsupial/mission/eval_config.hpp"
 
 namespace marsupial::maps {
 struct World;
@@ -24,6 +26,7 @@ struct PlannedWaypoint {
   double yaw_WG = 0.0;                             ///< UGV heading [rad].
   Eigen::Vector3d p_WA = Eigen::Vector3d::Zero();  ///< UAV position [m].
   double tether_length = 0.0;                      ///< Planned length [m].
+  std::optional<double> time_s{};                  ///< Planned time on the time law [s].
 };
 
 /// What the evaluation needs besides the recording.
@@ -41,6 +44,12 @@ struct EvaluationSetup {
   double uav_clearance = 0.4;
   double ugv_clearance = 0.3;
   double tether_clearance = 0.2;
+  double uav_radius = 0.3;  ///< UAV sphere: a contact when its centre is this near [m].
+  /// A tether joint this near an obstacle is in contact [m] (the joint spheres' radius).
+  double tether_contact_distance = 0.009;
+  double ugv_ground_gap = 0.1;          ///< The UGV body box starts this far above its pose [m].
+  std::optional<double> max_tension{};  ///< Tension limit at the UAV [N]; none: not judged.
+  EvalConfig eval{};                    ///< Margins and limits of the verdict.
 };
 
 /// The paper's Table 4/5 figures (section 4).
@@ -119,6 +128,7 @@ struct Metrics {
   ClearanceMetrics min_dist;
   PlanComparison plan;
   TensionMetrics tension;
+  Validation validation;  ///< The verdict: did the run keep to what the plan was checked for.
   std::map<std::string, int> events;  ///< Event counts by kind (contacts, clamps, warnings...).
 };
 

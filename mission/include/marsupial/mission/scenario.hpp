@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "marsupial/mission/box3.hpp"
+#include "marsupial/mission/eval_config.hpp"
 #include "marsupial/mission/goal_config.hpp"
 #include "marsupial/mission/map_config.hpp"
 #include "marsupial/mission/optimizer_config.hpp"
@@ -15,7 +16,8 @@
 
 namespace marsupial {
 
-/// A scenario: map, workspace, start, goal, robots, tether, planner, optimiser, simulator, seed.
+/// A scenario: map, workspace, start, goal, robots, tether, planner, optimiser, simulator,
+/// evaluation, seed.
 struct Scenario {
   MapConfig map{};
   Box3 workspace{};  ///< Where the UAV may fly and the planner samples [m].
@@ -26,6 +28,7 @@ struct Scenario {
   PlannerConfig planner{};
   OptimizerConfig optimizer{};
   SimConfig sim{};
+  EvalConfig eval{};       ///< How the run is judged against its plan.
   std::uint64_t seed = 0;  ///< Seed of every random choice in the run.
 
   /// Validates every block (errors name it: "sim.step") and the rules that join blocks:
@@ -45,6 +48,7 @@ void VisitFields(Scenario& c, V&& v) {
   v("planner", c.planner);
   v("optimizer", c.optimizer);
   v("sim", c.sim);
+  v("eval", c.eval);
   v("seed", c.seed);
 }
 

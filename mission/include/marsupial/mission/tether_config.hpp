@@ -1,6 +1,8 @@
 // TetherConfig: the tether's physical and planning parameters.
 #pragma once
 
+#include <optional>
+
 namespace marsupial {
 
 /// Standard gravity [m/s^2].
@@ -22,6 +24,8 @@ struct TetherConfig {
   double helix_radius = 0.14;  ///< Radius of the initial coil's helix [m], > 0.
   double clearance = 0.2;      ///< Required distance from the tether to obstacles [m], >= 0.
   double friction = 0.5;       ///< Coulomb friction against ground and obstacles, >= 0.
+  /// Largest tension the tether may carry at the UAV [N], > 0; none: not judged.
+  std::optional<double> max_tension{};
 
   /// Weight per length [N/m].
   double WeightPerLength() const { return linear_density * kGravity; }
@@ -50,6 +54,7 @@ void VisitFields(TetherConfig& c, V&& v) {
   v("helix_radius", c.helix_radius);
   v("clearance", c.clearance);
   v("friction", c.friction);
+  v("max_tension", c.max_tension);
 }
 
 }  // namespace marsupial
