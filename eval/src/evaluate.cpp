@@ -76,7 +76,7 @@ std::string FormatVerdict(const Validation& v) {
 std::string FormatMetricsTable(const Metrics& m, const RunOutcome& outcome) {
   std::ostringstream out;
   const auto row = [&](const std::string& name, const std::string& value, const char* unit) {
-    out << fmt::format("  {:<34} {:>12} {}\n", name, value, unit);
+    out << fmt::format("  {:<42} {:>15} {}\n", name, value, unit);
   };
   const PaperMetrics& p = m.paper;
   out << "paper metrics (section 4)\n";

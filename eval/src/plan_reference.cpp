@@ -2,21 +2,50 @@
 #include "marsupial/eval/plan_reference.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "marsupial/catenary/solver.hpp"
 #include "marsupial/mission/robot_config.hpp"
 
 namespace marsupial::eval {
 
-double LawStartTime(const Recording& recording) {
-  for (const Event& event : recording.events) {
-    if (event.kind == "airborne") return event.t;
+double LawClock::Elapsed(double t_s) const {
+  double elapsed = std::max(0.0, t_s - start_s);
+  for (const auto& [begin, end] : pauses) {
+    if (t_s > begin) elapsed -= std::min(t_s, end) - begin;
   }
-  return 0.0;
+  return elapsed;
 }
 
-PlanReference::PlanReference(const std::vector<PlannedWaypoint>& waypoints, double law_start_s)
-    : law_start_s_(law_start_s) {
+bool LawClock::Running(double t_s) const {
+  if (t_s < start_s) return false;
+  return std::none_of(pauses.begin(), pauses.end(), [&](const auto& p) {
+    return t_s >= p.first && t_s < p.second;
+  });
+}
+
+LawClock ReadLawClock(const Recording& recording) {
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  LawClock clock;
+  double airborne = kNone, law_start = kNone, paused = kNone;
+  for (const Event& event : recording.events) {
+    if (event.kind == "airborne" && std::isnan(airborne)) airborne = event.t;
+    if (event.kind == "law_start" && std::isnan(law_start)) law_start = event.t;
+    if (event.kind == "law_paused" && std::isnan(paused)) paused = event.t;
+    if (event.kind == "law_resumed" && !std::isnan(paused)) {
+      clock.pauses.emplace_back(paused, event.t);
+      paused = kNone;
+    }
+  }
+  if (!std::isnan(paused))
+    clock.pauses.emplace_back(paused, std::numeric_limits<double>::infinity());
+  clock.start_s = !std::isnan(law_start) ? law_start : !std::isnan(airborne) ? airborne : 0.0;
+  return clock;
+}
+
+PlanReference::PlanReference(const std::vector<PlannedWaypoint>& waypoints, LawClock clock)
+    : clock_(std::move(clock)) {
   const bool timed = !waypoints.empty() &&
                      std::all_of(waypoints.begin(), waypoints.end(), [](const PlannedWaypoint& w) {
                        return w.time_s;
@@ -34,12 +63,13 @@ PlanReference::PlanReference(const std::vector<PlannedWaypoint>& waypoints, doub
 }
 
 PlannedWaypoint PlanReference::At(double t_s) const {
-  const MissionState s = law_->At(t_s - law_start_s_ + law_->start_s());
+  const double t_law = law_->start_s() + clock_.Elapsed(t_s);
+  const MissionState s = law_->At(t_law);
   return {.p_WG = s.p_WG,
           .yaw_WG = s.yaw_WG,
           .p_WA = s.p_WA,
           .tether_length = s.tether_length,
-          .time_s = t_s - law_start_s_ + law_->start_s()};
+          .time_s = t_law};
 }
 
 catenary::Catenary PlannedCatenary(const PlannedWaypoint& w, const EvaluationSetup& setup) {

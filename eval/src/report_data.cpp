@@ -377,6 +377,51 @@ std::string Fixed(double v, int digits) {
   return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : std::string("-");
 }
 
+// The figures the verdict rests on.
+json ValidationTable(const Validation& v) {
+  json table = {{"title", "Validation"},
+                {"columns", {"figure", "simulated", "required or limit", "unit", "when [s]"}},
+                {"rows", json::array()}};
+  json& rows = table["rows"];
+  if (v.clearance.measured) {
+    const auto clearance = [&](const char* name, const BodyClearance& c) {
+      rows.push_back({name, Fixed(c.min_m, 3), Fixed(c.required_m, 3), "m", Fixed(c.t_s, 1)});
+    };
+    clearance("UAV clearance (exact)", v.clearance.uav);
+    clearance("UGV body clearance (exact)", v.clearance.ugv);
+    clearance("tether clearance (exact)", v.clearance.tether);
+  }
+  const auto contacts = [&](const char* name, const ContactEpisodes& e) {
+    rows.push_back({name, std::to_string(e.count), "0", "episodes", Fixed(e.first_t_s, 1)});
+  };
+  contacts("UAV contacts", v.contacts.uav);
+  contacts("UGV contacts", v.contacts.ugv);
+  contacts("tether contacts", v.contacts.tether);
+  const Tracking& t = v.tracking;
+  const std::string judged = t.timed ? "" : " (not judged)";
+  const auto limit = [&](double value) { return t.timed ? Fixed(value, 3) : std::string("-"); };
+  rows.push_back({"UAV tracking max" + judged, Fixed(t.uav.max, 3), limit(t.uav_limit_m), "m", ""});
+  rows.push_back({"UGV tracking max" + judged, Fixed(t.ugv.max, 3), limit(t.ugv_limit_m), "m", ""});
+  rows.push_back(
+      {"length tracking max" + judged, Fixed(t.length.max, 3), limit(t.length_limit_m), "m", ""});
+  const CatenaryDeviation& d = v.catenary_deviation;
+  rows.push_back({"tether to planned catenary, max", Fixed(d.planned_max.max, 3), "-", "m", ""});
+  rows.push_back(
+      {"tether to catenary through ends, max", Fixed(d.through_ends_max.max, 3), "-", "m", ""});
+  const TensionComparison& tension = v.tension_uav;
+  rows.push_back({"tension at the UAV, max",
+                  Fixed(tension.max_n, 2),
+                  tension.limit_n ? Fixed(*tension.limit_n, 2) : std::string("-"),
+                  "N",
+                  Fixed(tension.t_max_s, 1)});
+  rows.push_back({"tension vs plan, median relative error",
+                  Fixed(100.0 * tension.relative_error.median, 1),
+                  "-",
+                  "%",
+                  ""});
+  return table;
+}
+
 json Tables(const Metrics& m) {
   const PaperMetrics& p = m.paper;
   const json columns = {"metric", "value", "unit", "definition"};
@@ -482,7 +527,7 @@ json Tables(const Metrics& m) {
                                  Fixed(w.actual_length, 2),
                                  Fixed(w.catenary_mean, 3)});
   }
-  return json::array({paper, cat, dist, vs, events, waypoints});
+  return json::array({ValidationTable(m.validation), paper, cat, dist, vs, events, waypoints});
 }
 
 json Head(const RunOutcome& outcome) {

@@ -182,13 +182,13 @@ Tracking MeasureTracking(const Recording& r,
     return tracking;
   }
   tracking.timed = true;
-  const double t0 = reference.law_start_s();
+  const LawClock& clock = reference.clock();
   std::vector<double> uav, ugv, length;
   for (const UavSample& s : r.uav) {
-    if (s.t >= t0) uav.push_back((s.p_WA - reference.At(s.t).p_WA).norm());
+    if (clock.Running(s.t)) uav.push_back((s.p_WA - reference.At(s.t).p_WA).norm());
   }
   for (const UgvSample& s : r.ugv) {
-    if (s.t < t0) continue;
+    if (!clock.Running(s.t)) continue;
     const PlannedWaypoint w = reference.At(s.t);
     ugv.push_back((s.p_WG.head<2>() - w.p_WG.head<2>()).norm());
     length.push_back(std::abs(s.tether_length - w.tether_length));
@@ -222,7 +222,7 @@ void MeasureTether(const Recording& r,
   tension.limit_n = setup.max_tension;
   std::vector<double> planned_mean, through_mean, relative;
   for (const TetherFrame& frame : r.tether) {
-    if (frame.t < reference.law_start_s()) continue;
+    if (!reference.clock().Running(frame.t)) continue;
     const std::vector<Eigen::Vector3d> hanging = frame.Hanging();
     if (hanging.size() < 2) continue;
     const std::optional<PlannedWaypoint> w = PlannedAt(r, setup, reference, frame.t);
@@ -341,8 +341,9 @@ Validation ValidateRun(const Recording& recording,
                        const PaperMetrics& paper,
                        const PlanComparison& plan) {
   Validation v;
-  v.law_start_s = LawStartTime(recording);
-  const PlanReference reference(setup.waypoints, v.law_start_s);
+  const LawClock clock = ReadLawClock(recording);
+  v.law_start_s = clock.start_s;
+  const PlanReference reference(setup.waypoints, clock);
   const double slack = setup.eval.clearance_slack;
   Monitors monitors{BodyMonitor(setup.uav_clearance, setup.uav_radius, slack),
                     BodyMonitor(setup.ugv_clearance, kUgvContactDistance, slack),

@@ -21,15 +21,36 @@ std::vector<PlannedWaypoint> TwoWaypoints() {
            .time_s = 4.0}};
 }
 
-TEST(LawStartTime, IsTheAirborneEventOrZero) {
+TEST(ReadLawClock, StartsAtLawStartElseAirborneElseZero) {
   Recording r;
-  EXPECT_EQ(LawStartTime(r), 0.0);
+  EXPECT_EQ(ReadLawClock(r).start_s, 0.0);
   r.events = {{.t = 0.0, .kind = "start"}, {.t = 3.5, .kind = "airborne"}};
-  EXPECT_EQ(LawStartTime(r), 3.5);
+  EXPECT_EQ(ReadLawClock(r).start_s, 3.5);
+  r.events.push_back({.t = 4.25, .kind = "law_start"});
+  EXPECT_EQ(ReadLawClock(r).start_s, 4.25);
+}
+
+TEST(ReadLawClock, StandsStillDuringAPause) {
+  Recording r;
+  r.events = {{.t = 2.0, .kind = "law_start"},
+              {.t = 5.0, .kind = "law_paused"},
+              {.t = 8.0, .kind = "law_resumed"},
+              {.t = 10.0, .kind = "law_paused"}};
+  const LawClock clock = ReadLawClock(r);
+  EXPECT_EQ(clock.Elapsed(1.0), 0.0);
+  EXPECT_EQ(clock.Elapsed(4.0), 2.0);
+  EXPECT_EQ(clock.Elapsed(6.0), 3.0);
+  EXPECT_EQ(clock.Elapsed(9.0), 4.0);
+  EXPECT_EQ(clock.Elapsed(20.0), 5.0);  // the last pause never ended
+  EXPECT_FALSE(clock.Running(1.0));
+  EXPECT_TRUE(clock.Running(4.0));
+  EXPECT_FALSE(clock.Running(6.0));
+  EXPECT_TRUE(clock.Running(8.0));
+  EXPECT_FALSE(clock.Running(12.0));
 }
 
 TEST(PlanReference, ReadsTheLawAtRecordedTimesShiftedByItsStart) {
-  const PlanReference law(TwoWaypoints(), 10.0);
+  const PlanReference law(TwoWaypoints(), LawClock{.start_s = 10.0});
   ASSERT_TRUE(law.timed());
   // A quarter of the way in time: the cubic from rest to rest, 3 s^2 - 2 s^3 at s = 1/4.
   const PlannedWaypoint mid = law.At(11.0);
@@ -47,7 +68,7 @@ TEST(PlanReference, ReadsTheLawAtRecordedTimesShiftedByItsStart) {
 TEST(PlanReference, IsUntimedWhenAWaypointHasNoTime) {
   std::vector<PlannedWaypoint> w = TwoWaypoints();
   w[1].time_s.reset();
-  EXPECT_FALSE(PlanReference(w, 0.0).timed());
+  EXPECT_FALSE(PlanReference(w, LawClock{}).timed());
 }
 
 TEST(PlannedCatenary, RestsOnTheGroundAtTheUgvsHeight) {

@@ -93,7 +93,7 @@ Rows FollowingRows() {
   const Scenario s = WallScenario();
   const Mission mission = TimedMission();
   const EvaluationSetup setup = MakeEvaluationSetup(s, mission);
-  const PlanReference law(setup.waypoints, kAirborne);
+  const PlanReference law(setup.waypoints, LawClock{.start_s = kAirborne});
   Rows rows;
   for (int i = 0; i <= static_cast<int>(kEnd * 10); ++i) {
     const double t = 0.1 * i;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "marsupial/catenary/catenary.hpp"
@@ -11,28 +12,39 @@
 
 namespace marsupial::eval {
 
-/// The recorded time [s] at which the plan's time law starts: the moment the UAV is airborne at
-/// its first waypoint (the `airborne` event), or 0 for a UAV that starts airborne.
-double LawStartTime(const Recording& recording);
+/// How the recorded time maps onto the time law's: the law starts at `start_s` (the `law_start`
+/// event, else the `airborne` event: the UAV airborne at its first waypoint, else 0 for a UAV
+/// that starts airborne) and stands still between each `law_paused` and `law_resumed` event.
+struct LawClock {
+  double start_s = 0.0;                             ///< Recorded time of the law's start [s].
+  std::vector<std::pair<double, double>> pauses{};  ///< Recorded [begin, end) of each pause [s].
 
-/// The plan's time law read at the run's times: time 0 of the law is LawStartTime.
+  /// Law time elapsed since the start at recorded time `t_s` [s] (0 before the start).
+  double Elapsed(double t_s) const;
+  /// True when the law runs at `t_s`: after its start and outside every pause.
+  bool Running(double t_s) const;
+};
+
+/// The clock of a recorded run, read from its events.
+LawClock ReadLawClock(const Recording& recording);
+
+/// The plan's time law read at the run's recorded times.
 class PlanReference {
  public:
   /// A reference for `waypoints`; none (`timed()` false) unless every waypoint has a time.
   /// Throws InputError when the times do not make a TimeLaw.
-  PlanReference(const std::vector<PlannedWaypoint>& waypoints, double law_start_s);
+  PlanReference(const std::vector<PlannedWaypoint>& waypoints, LawClock clock);
 
   /// True when the plan has times.
   bool timed() const { return law_.has_value(); }
-  /// Recorded time of the law's time 0 [s].
-  double law_start_s() const { return law_start_s_; }
+  const LawClock& clock() const { return clock_; }
   /// The planned state at recorded time `t_s` [s] (the law's first state before its start and
   /// its last after its end). Precondition: timed().
   PlannedWaypoint At(double t_s) const;
 
  private:
   std::optional<TimeLaw> law_;
-  double law_start_s_ = 0.0;
+  LawClock clock_;
 };
 
 /// The planned tether of state `w`: the catenary from the winch outlet to the UAV with the
