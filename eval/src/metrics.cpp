@@ -10,22 +10,12 @@
 #include "marsupial/eval/tether_shape.hpp"
 #include "marsupial/maps/world.hpp"
 
+#include "nearest_in_time.hpp"
+
 namespace marsupial::eval {
 namespace {
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
-
-// Index of the sample nearest in time to t; samples are sorted by time. Precondition: not empty.
-template <class Sample>
-std::size_t NearestInTime(const std::vector<Sample>& samples, double t) {
-  const auto after = std::lower_bound(
-      samples.begin(), samples.end(), t, [](const Sample& s, double time) { return s.t < time; });
-  if (after == samples.begin()) return 0;
-  if (after == samples.end()) return samples.size() - 1;
-  const auto before = std::prev(after);
-  return static_cast<std::size_t>((t - before->t <= after->t - t ? before : after) -
-                                  samples.begin());
-}
 
 Eigen::Vector3d Horizontal(const Eigen::Vector3d& p) { return {p.x(), p.y(), 0.0}; }
 

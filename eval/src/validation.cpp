@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -15,6 +15,7 @@
 #include "marsupial/maps/clearance.hpp"
 #include "marsupial/maps/world.hpp"
 
+#include "nearest_in_time.hpp"
 #include "ugv_body_clearance.hpp"
 
 namespace marsupial::eval {
@@ -40,17 +41,6 @@ std::vector<std::size_t> Thinned(const std::vector<Sample>& samples, double t_fr
     }
   }
   return out;
-}
-
-template <class Sample>
-std::size_t NearestInTime(const std::vector<Sample>& samples, double t) {
-  const auto after = std::lower_bound(
-      samples.begin(), samples.end(), t, [](const Sample& s, double time) { return s.t < time; });
-  if (after == samples.begin()) return 0;
-  if (after == samples.end()) return samples.size() - 1;
-  const auto before = std::prev(after);
-  return static_cast<std::size_t>((t - before->t <= after->t - t ? before : after) -
-                                  samples.begin());
 }
 
 // Follows one body over time: its smallest clearance and its contact episodes.
@@ -115,12 +105,6 @@ std::vector<Eigen::Vector3d> Airborne(const std::vector<Eigen::Vector3d>& hangin
     if (!ground || p.z() > *ground + kRestingHeight) out.push_back(p);
   }
   return out;
-}
-
-double PolylineLength(const std::vector<Eigen::Vector3d>& points) {
-  double length = 0.0;
-  for (std::size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
-  return length;
 }
 
 struct Monitors {
@@ -206,7 +190,7 @@ catenary::Catenary ThroughEnds(const std::vector<Eigen::Vector3d>& hanging,
                                const EvaluationSetup& setup) {
   catenary::CatenaryProblem problem{.p_WO = hanging.back(),
                                     .p_WA = hanging.front(),
-                                    .length = std::max(PolylineLength(hanging), 1e-6),
+                                    .length = std::max(PathLength(hanging), 1e-6),
                                     .weight_per_length = setup.weight_per_length};
   if (problem.p_WO.z() >= ground_z && problem.p_WA.z() >= ground_z) problem.ground_z = ground_z;
   return catenary::SolveCatenary(problem);

@@ -16,14 +16,18 @@ using marsupial::testing::RunMarsupial;
 
 std::filesystem::path Scratch() { return marsupial::testing::ScratchDir("cli_run"); }
 
-// Flat ground in a small box; the UAV flies from the platform to `goal`.
-std::filesystem::path FlatScenario(const std::string& name, const std::string& goal) {
+// Flat ground in a small box; the UAV flies from the platform to `goal`; `eval` is the scenario's
+// verdict block.
+std::filesystem::path FlatScenario(const std::string& name,
+                                   const std::string& goal,
+                                   const std::string& eval = "{}") {
   const auto path = Scratch() / (name + ".yaml");
   std::ofstream out(path);
   out << "workspace: {min: [-1, -2, 0], max: [4, 2, 3.5]}\n"
       << "start: {ugv_position: [0, 0], ugv_yaw: 0}\n"
       << "goal: {uav_position: " << goal << ", tolerance: 0.15}\n"
       << "planner: {stop_rule: iterations, iterations: 300}\n"
+      << "eval: " << eval << "\n"
       << "seed: 3\n";
   return path;
 }
@@ -40,8 +44,16 @@ int LineCount(const std::string& text) {
 TEST(RunCommand, PlansSimulatesAndReportsOnFlatGround) {
   const auto dir = Scratch() / "flat";
   std::filesystem::remove_all(dir);
+  // Tracking limits wide enough for the waypoint-by-waypoint flight: this test is not the
+  // verdict's.
   const ProcessResult run = RunMarsupial(
-      "run " + FlatScenario("flat", "[2.5, 0.5, 2.0]").string() + " -o " + dir.string(), true);
+      "run " +
+          FlatScenario("flat",
+                       "[2.5, 0.5, 2.0]",
+                       "{uav_tracking_limit: 5, ugv_tracking_limit: 5, length_tracking_limit: 5}")
+              .string() +
+          " -o " + dir.string(),
+      true);
   ASSERT_EQ(run.status, 0) << run.out;
   for (const char* file : {"config.yaml",
                            "plan.yaml",
@@ -64,6 +76,30 @@ TEST(RunCommand, PlansSimulatesAndReportsOnFlatGround) {
   EXPECT_EQ(targets.at("reached"), targets.at("total"));
   EXPECT_EQ(ReadJson(dir / "plan.json").at("status"), "solved");
   EXPECT_NE(run.out.find("run folder: "), std::string::npos) << run.out;
+  EXPECT_TRUE(metrics.at("validation").at("validated").get<bool>());
+  EXPECT_NE(run.out.find("validated: the run kept to what its plan was checked for"),
+            std::string::npos)
+      << run.out;
+}
+
+TEST(RunCommand, ARunThatIsNotValidatedPrintsItsReasonsAndExitsOne) {
+  const auto dir = Scratch() / "not_validated";
+  std::filesystem::remove_all(dir);
+  const ProcessResult run = RunMarsupial(
+      "run " +
+          FlatScenario("not_validated", "[2.5, 0.5, 2.0]", "{uav_tracking_limit: 0.001}").string() +
+          " -o " + dir.string(),
+      true);
+  EXPECT_EQ(run.status, 1) << run.out;
+  const nlohmann::json metrics = ReadJson(dir / "metrics.json");
+  EXPECT_TRUE(metrics.at("ok").get<bool>());  // every stage finished, every target reached
+  const nlohmann::json& validation = metrics.at("validation");
+  EXPECT_FALSE(validation.at("validated").get<bool>());
+  ASSERT_FALSE(validation.at("reasons").empty());
+  const std::string reason = validation.at("reasons")[0].get<std::string>();
+  EXPECT_EQ(reason.rfind("UAV tracking error up to ", 0), 0u) << reason;
+  EXPECT_NE(run.out.find("not validated ("), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("  " + reason), std::string::npos) << run.out;
 }
 
 TEST(RunCommand, RefusedPlanLeavesThePlanStageAndItsReason) {
