@@ -168,14 +168,23 @@ Tracking MeasureTracking(const Recording& r,
   tracking.timed = true;
   const LawClock& clock = reference.clock();
   std::vector<double> uav, ugv, length;
+  // Appends an error and keeps the time of the largest.
+  const auto add = [](std::vector<double>& errors, double e, double t, double* t_max) {
+    if (errors.empty() || !(e <= errors.front())) {
+      *t_max = t;
+      if (!errors.empty()) std::swap(errors.front(), e);
+    }
+    errors.push_back(e);
+  };
   for (const UavSample& s : r.uav) {
-    if (clock.Running(s.t)) uav.push_back((s.p_WA - reference.At(s.t).p_WA).norm());
+    if (!clock.Running(s.t)) continue;
+    add(uav, (s.p_WA - reference.At(s.t).p_WA).norm(), s.t, &tracking.uav_max_t_s);
   }
   for (const UgvSample& s : r.ugv) {
     if (!clock.Running(s.t)) continue;
     const PlannedWaypoint w = reference.At(s.t);
-    ugv.push_back((s.p_WG.head<2>() - w.p_WG.head<2>()).norm());
-    length.push_back(std::abs(s.tether_length - w.tether_length));
+    add(ugv, (s.p_WG.head<2>() - w.p_WG.head<2>()).norm(), s.t, &tracking.ugv_max_t_s);
+    add(length, std::abs(s.tether_length - w.tether_length), s.t, &tracking.length_max_t_s);
   }
   tracking.uav = Summarize(uav);
   tracking.ugv = Summarize(ugv);
@@ -292,18 +301,20 @@ void Judge(const EvaluationSetup& setup, const PaperMetrics& paper, Validation* 
   clearance("tether", v->clearance.tether);
   const Tracking& tr = v->tracking;
   if (tr.timed) {
-    const auto track = [&](const char* what, const Statistics& s, double limit) {
+    const auto track = [&](const char* what, const Statistics& s, double limit, double t) {
       if (s.count == 0 || s.max <= limit) return;
-      reasons.push_back(fmt::format(
-          "{} tracking error up to {:.3f} m against the time law (limit {:.3f} m, mean {:.3f} m)",
-          what,
-          s.max,
-          limit,
-          s.mean));
+      reasons.push_back(
+          fmt::format("{} tracking error up to {:.3f} m at t = {:.2f} s against the time law "
+                      "(limit {:.3f} m, mean {:.3f} m)",
+                      what,
+                      s.max,
+                      t,
+                      limit,
+                      s.mean));
     };
-    track("UAV", tr.uav, tr.uav_limit_m);
-    track("UGV", tr.ugv, tr.ugv_limit_m);
-    track("tether length", tr.length, tr.length_limit_m);
+    track("UAV", tr.uav, tr.uav_limit_m, tr.uav_max_t_s);
+    track("UGV", tr.ugv, tr.ugv_limit_m, tr.ugv_max_t_s);
+    track("tether length", tr.length, tr.length_limit_m, tr.length_max_t_s);
   }
   const TensionComparison& t = v->tension_uav;
   if (t.limit_n && t.measured && t.max_n > *t.limit_n) {

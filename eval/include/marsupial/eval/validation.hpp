@@ -52,6 +52,10 @@ struct Contacts {
 struct Tracking {
   bool timed = false;           ///< Against the time law (judged) or at waypoint ends (not).
   Statistics uav, ugv, length;  ///< UAV 3D, UGV horizontal, |deployed - planned| length [m].
+  /// When each largest error occurs [s] (NaN at waypoint ends).
+  double uav_max_t_s = std::numeric_limits<double>::quiet_NaN();
+  double ugv_max_t_s = std::numeric_limits<double>::quiet_NaN();
+  double length_max_t_s = std::numeric_limits<double>::quiet_NaN();
   double uav_limit_m = 0.0, ugv_limit_m = 0.0, length_limit_m = 0.0;
 };
 
