@@ -110,6 +110,10 @@ ordered_json TrackingJson(const Tracking& t) {
       {"uav", Stats(t.uav, "m")},
       {"ugv", Stats(t.ugv, "m")},
       {"length", Stats(t.length, "m")},
+      {"max_t_s",
+       {{"uav", Number(t.uav_max_t_s)},
+        {"ugv", Number(t.ugv_max_t_s)},
+        {"length", Number(t.length_max_t_s)}}},
       {"limits",
        {{"uav_m", t.uav_limit_m}, {"ugv_m", t.ugv_limit_m}, {"length_m", t.length_limit_m}}}};
 }
