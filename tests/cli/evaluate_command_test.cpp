@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -64,6 +65,28 @@ TEST(EvaluateCommand, PaperRowSitsBesideTheRunsFigures) {
   EXPECT_EQ(parsed.at("paper_reference").at("row"), "teatro_ptr");
   EXPECT_DOUBLE_EQ(parsed.at("paper_reference").at("figures").at("tether_released_m").get<double>(),
                    19.57);
+}
+
+TEST(EvaluateCommand, ARunNotValidatedUnderItsConfigExitsOneWithTheReason) {
+  // The same run judged against a tension limit written into its config.yaml.
+  const auto dir = Scratch() / "tension_limited";
+  std::filesystem::remove_all(dir);
+  std::filesystem::copy(SimulatedRun(), dir);
+  std::string config;
+  {
+    std::ifstream in(dir / "config.yaml");
+    config.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::string unset = "max_tension: ~";
+  const auto at = config.find(unset);
+  ASSERT_NE(at, std::string::npos) << config;
+  config.replace(at, unset.size(), "max_tension: 0.01");
+  std::ofstream(dir / "config.yaml") << config;
+  const ProcessResult run = RunMarsupial("evaluate " + dir.string(), true);
+  EXPECT_EQ(run.status, 1) << run.out;
+  EXPECT_NE(run.out.find("not validated (1 reason(s)):\n  tension at the UAV "), std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("above tether.max_tension = 0.01 N"), std::string::npos) << run.out;
 }
 
 TEST(EvaluateCommand, UnknownPaperRowIsOneLineAndStatusTwo) {

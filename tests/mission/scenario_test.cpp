@@ -56,6 +56,7 @@ TEST(Scenario, VisitFieldsNamesEveryBlock) {
                                              "planner",
                                              "optimizer",
                                              "sim",
+                                             "eval",
                                              "seed"};
   EXPECT_EQ(names, expected);
 }
