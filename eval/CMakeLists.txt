@@ -37,12 +37,14 @@ marsupial_module(eval
     src/metrics_json.cpp
     src/paper_tables.cpp
     src/plan_file.cpp
+    src/plan_reference.cpp
     src/report.cpp
     src/report_data.cpp
     src/run_folder.cpp
     src/statistics.cpp
     src/summary_file.cpp
     src/tether_shape.cpp
+    src/validation.cpp
     ${report_assets}
     ${build_revision}
   PUBLIC_DEPS marsupial::mission marsupial::catenary marsupial::maps marsupial::planner

@@ -190,7 +190,8 @@ ExitCode RunAll(const RunFlags& flags) {
   std::cout << eval::FormatMetricsTable(evaluation.metrics, evaluation.outcome);
   std::cout << "run folder: " << options.output_dir.string()
             << " (report: " << (options.output_dir / "report.html").string() << ")\n";
-  return result.ok ? ExitCode::kSuccess : ExitCode::kExpectedFailure;
+  return result.ok && evaluation.metrics.validation.validated ? ExitCode::kSuccess
+                                                               : ExitCode::kExpectedFailure;
 }
 
 }  // namespace

@@ -13,6 +13,8 @@
 #include "marsupial/eval/statistics.hpp"
 #include "marsupial/maps/ugv_body.hpp"
 #include "marsupial/mission/mission.hpp"
+#include "marsupial/eval/validation.hpp"
+#include "marsupial/mission/eval_config.hpp"
 
 namespace marsupial::maps {
 struct World;
@@ -35,6 +37,11 @@ struct EvaluationSetup {
   double uav_clearance = 0.4;
   double ugv_clearance = 0.3;
   double tether_clearance = 0.2;
+  double uav_radius = 0.3;  ///< UAV sphere: a contact when its centre is this near [m].
+  /// A tether joint this near an obstacle is in contact [m] (the joint spheres' radius).
+  double tether_contact_distance = 0.009;
+  std::optional<double> max_tension{};  ///< Tension limit at the UAV [N]; none: not judged.
+  EvalConfig eval{};                    ///< Margins and limits of the verdict.
 };
 
 /// The paper's Table 4/5 figures (section 4).
@@ -113,6 +120,7 @@ struct Metrics {
   ClearanceMetrics min_dist;
   PlanComparison plan;
   TensionMetrics tension;
+  Validation validation;  ///< The verdict: did the run keep to what the plan was checked for.
   std::map<std::string, int> events;  ///< Event counts by kind (contacts, clamps, warnings...).
 };
 
