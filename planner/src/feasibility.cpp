@@ -99,6 +99,7 @@ FeasibilityOptions MakeFeasibilityOptions(const RobotConfig& robot,
   options.uav_clearance = robot.uav.clearance;
   options.tether_clearance = tether.clearance;
   options.min_slack_ratio = tether.min_slack_ratio;
+  options.min_tether_length = tether.MinHangingLength();
   options.max_tether_length = tether.max_length;
   options.weight_per_length = tether.WeightPerLength();
   options.motion_resolution = planner.motion_check_resolution;
@@ -175,7 +176,7 @@ std::optional<double> FeasibilityChecker::ShortestTether(const Eigen::Vector3d& 
             TetherShape(p_WO, p_WA, length, options_.weight_per_length, ground_z);
         return TracedTetherMargin(world_.field, shape, options_.tether_sample_spacing, required);
       },
-      options_.min_slack_ratio * distance,
+      std::max(options_.min_slack_ratio * distance, options_.min_tether_length),
       options_.max_tether_length,
       search);
   if (!result.found) return std::nullopt;
@@ -283,6 +284,7 @@ bool FeasibilityChecker::CheckMotion(const StateCheck& from,
     const Eigen::Vector3d p_WO = Outlet(p_WG, options_.ugv_yaw);
     if (length > options_.max_tether_length + 1e-9) return false;
     if (length < options_.min_slack_ratio * (p_WA - p_WO).norm() - 1e-9) return false;
+    if (length < options_.min_tether_length - 1e-9) return false;
     std::vector<Eigen::Vector3d> points = TetherPoints(p_WO, p_WA, length, p_WG.z(), count);
     if (!PointsKeep(world_.field, points, length / (count - 1), tether_required)) return false;
     if (!SweptSurfaceClear(previous, points)) return false;

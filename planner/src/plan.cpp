@@ -174,8 +174,9 @@ std::optional<Trajectory> Blend(const Trajectory& input,
     p.p_WG = Eigen::Vector3d(xy.x(), xy.y(), *z);
     p.p_WA = a.p_WA + alpha * (b.p_WA - a.p_WA);
     const double distance = (p.p_WA - checker.Outlet(p.p_WG, o.ugv_yaw)).norm();
-    p.tether_length = std::max(a.tether_length + alpha * (b.tether_length - a.tether_length),
-                               o.min_slack_ratio * distance);
+    p.tether_length = std::max({a.tether_length + alpha * (b.tether_length - a.tether_length),
+                                o.min_slack_ratio * distance,
+                                o.min_tether_length});
   }
   for (std::size_t j = 0; j < out.dt.size(); ++j) {
     out.dt[j] = input.dt[j] + alpha * (optimised.dt[j] - input.dt[j]);

@@ -540,10 +540,10 @@ OptimizerOutcome Solve(const Trajectory& input,
     p.p_WG = Eigen::Vector3d(b.ugv[0], b.ugv[1], *z);
     p.p_WA = Eigen::Vector3d(b.uav[0], b.uav[1], b.uav[2]);
     const double distance = (p.p_WA - UgvPointInWorld(p.p_WG, 0.0, feasibility.p_GO)).norm();
+    const double shortest =
+        std::max(feasibility.min_slack_ratio * distance, feasibility.min_tether_length);
     p.tether_length =
-        std::clamp(b.length[0],
-                   feasibility.min_slack_ratio * distance,
-                   std::max(feasibility.max_tether_length, feasibility.min_slack_ratio * distance));
+        std::clamp(b.length[0], shortest, std::max(feasibility.max_tether_length, shortest));
   }
   out.points.front() = input.points.front();
   out.dt = dt;

@@ -29,6 +29,8 @@ struct TetherConfig {
 
   /// Weight per length [N/m].
   double WeightPerLength() const { return linear_density * kGravity; }
+  /// The shortest length the winch can hang: the initial free elements, which never reel in [m].
+  double MinHangingLength() const { return initial_free_elements * initial_free_element_length; }
   /// Tether length at start: free plus coiled elements [m].
   double InitialLength() const {
     return initial_free_elements * initial_free_element_length + coiled_elements * element_length;

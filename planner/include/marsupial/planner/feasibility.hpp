@@ -55,6 +55,8 @@ struct FeasibilityOptions {
   double margin = 0.03;
   double min_slack_ratio = 1.005;    ///< Tether length >= ratio x straight distance.
   double max_tether_length = 18.95;  ///< [m].
+  /// Shortest length the winch hangs (TetherConfig::MinHangingLength) [m]: a plan never asks less.
+  double min_tether_length = 0.5;
   double weight_per_length = 0.654;  ///< Tether weight [N/m].
   /// Spacing of checked catenary points [m], > 0: between two, the tether can come at most half
   /// of it nearer, so it is finer than the exact check's polyline (0.1 m).
