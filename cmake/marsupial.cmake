@@ -18,6 +18,11 @@ function(marsupial_module name)
   marsupial_warnings(marsupial_${name})
 endfunction()
 
+# GoogleTest's summary when some tests were skipped and none failed (a failure's list follows the
+# skipped one): ctest then reports the test as skipped, not passed, and a failure stays a failure.
+set(MARSUPIAL_GTEST_SKIPPED
+    "\\[  SKIPPED \\] [0-9]+ tests?, listed below:\n(\\[  SKIPPED \\] [^\n]*\n)*$")
+
 # A GoogleTest executable registered with ctest under the given label (unit or long).
 function(marsupial_test name)
   cmake_parse_arguments(arg "" "LABEL;TIMEOUT" "SOURCES;DEPS" ${ARGN})
@@ -35,5 +40,8 @@ function(marsupial_test name)
             MARSUPIAL_BINARY_DIR="${PROJECT_BINARY_DIR}")
   marsupial_warnings(${name})
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES LABELS ${arg_LABEL} TIMEOUT ${arg_TIMEOUT})
+  # A test that calls GTEST_SKIP (missing ../shared/data, a missing backend) is reported as
+  # skipped, not passed.
+  set_tests_properties(${name} PROPERTIES LABELS ${arg_LABEL} TIMEOUT ${arg_TIMEOUT}
+                                          SKIP_REGULAR_EXPRESSION "${MARSUPIAL_GTEST_SKIPPED}")
 endfunction()

@@ -5,8 +5,9 @@ marsupial_test(eval_run_folder_test SOURCES run_folder_test.cpp DEPS marsupial::
 marsupial_test(eval_tether_shape_test SOURCES tether_shape_test.cpp DEPS marsupial::eval LABEL unit)
 marsupial_test(eval_paper_tables_test SOURCES paper_tables_test.cpp DEPS marsupial::eval LABEL unit)
 
-# report.html of a whole run opened in headless Chromium (Debian chromium, from scripts/setup).
-if(TARGET marsupial)
+# report.html of a whole run opened in headless Chromium (Debian chromium, from scripts/setup);
+# not defined under the sanitizers (Node.js and Chromium are not instrumented).
+if(TARGET marsupial AND NOT MARSUPIAL_SANITIZE)
   find_program(MARSUPIAL_NODE node REQUIRED)
   add_test(NAME eval_report_browser_test
            COMMAND ${CMAKE_COMMAND} -DMARSUPIAL=$<TARGET_FILE:marsupial> -DNODE=${MARSUPIAL_NODE}

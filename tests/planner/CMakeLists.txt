@@ -17,8 +17,9 @@ target_include_directories(planner_trajectory_optimizer_test PRIVATE
 
 marsupial_test(planner_plan_test SOURCES plan_test.cpp DEPS marsupial::planner LABEL unit)
 
-# Runs the marsupial executable twice.
+# Runs the marsupial executable twice; also in the sanitizer build (label sanitize).
 marsupial_test(planner_determinism_test SOURCES determinism_test.cpp LABEL long)
+set_tests_properties(planner_determinism_test PROPERTIES LABELS "long;sanitize")
 if(TARGET marsupial)
   add_dependencies(planner_determinism_test marsupial)
 endif()

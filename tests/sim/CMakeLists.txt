@@ -40,4 +40,12 @@ add_test(NAME sim_missions_full_test COMMAND sim_missions_test)
 set_tests_properties(sim_missions_full_test PROPERTIES
   LABELS acceptance
   TIMEOUT 10800
-  ENVIRONMENT MARSUPIAL_FULL_MISSIONS=1)
+  ENVIRONMENT MARSUPIAL_FULL_MISSIONS=1
+  SKIP_REGULAR_EXPRESSION "${MARSUPIAL_GTEST_SKIPPED}")
+# The same missions shortened on every backend, for the sanitizer build (label sanitize).
+add_test(NAME sim_missions_short_test COMMAND sim_missions_test)
+set_tests_properties(sim_missions_short_test PROPERTIES
+  LABELS sanitize
+  TIMEOUT 3600
+  ENVIRONMENT MARSUPIAL_SHORT_MISSIONS=1
+  SKIP_REGULAR_EXPRESSION "${MARSUPIAL_GTEST_SKIPPED}")
