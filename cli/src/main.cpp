@@ -20,7 +20,9 @@ int BadInput(const std::string& message) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// An exception from setting up the commands is a bug of this program, not bad input: it ends the
+// process.
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   using marsupial::cli::ExitCode;
   CLI::App app{"marsupial: plan, simulate and evaluate tethered UAV-UGV robots", "marsupial"};
   app.set_version_flag("--version", std::string("marsupial ") + kVersion);

@@ -124,7 +124,7 @@ maps::Box ParseWorkspace(const std::string& text) {
     begin = comma + 1;
   }
   if (values.size() != 6) throw InputError("--workspace", text, rule);
-  const maps::Box box{{values[0], values[1], values[2]}, {values[3], values[4], values[5]}};
+  maps::Box box{{values[0], values[1], values[2]}, {values[3], values[4], values[5]}};
   if (box.IsEmpty()) throw InputError("--workspace", text, "min must not exceed max on any axis");
   return box;
 }
@@ -139,6 +139,35 @@ const char* CellName(maps::OccupancyMap::Cell cell) {
       return "unknown";
   }
   return "";
+}
+
+// Distance [m] from `p` inside `box` to the box's nearest face.
+double DistanceToBoundary(const maps::Box& box, const Eigen::Vector3d& p) {
+  return std::min((p - box.min).minCoeff(), (box.max - p).minCoeff());
+}
+
+// The field over `box`, grown until no voxel outside it can be nearer to any of the points than
+// the one the field sees (the field's value plus its interpolation error stays inside the box),
+// or until it holds every occupied voxel: its distances at the points are then the true ones.
+maps::DistanceField FieldSeeingTheNearestVoxels(const maps::OccupancyMap& map,
+                                                maps::Box box,
+                                                const std::vector<Eigen::Vector3d>& points) {
+  const maps::Box occupied = map.Info().occupied_bounds;
+  const bool unknown_is_free = map.options().unknown == maps::UnknownSpace::kFree;
+  for (;;) {
+    maps::DistanceField field = maps::DistanceField::Build(map, box, {.margin = 0.0});
+    const maps::Box& seen = field.bounds();
+    const double error = 2.0 * field.resolution();
+    const bool holds_every_voxel =
+        unknown_is_free &&
+        (occupied.IsEmpty() || (seen.Contains(occupied.min) && seen.Contains(occupied.max)));
+    if (holds_every_voxel || std::all_of(points.begin(), points.end(), [&](const auto& p) {
+          return field.Distance(p) + error <= DistanceToBoundary(seen, p);
+        })) {
+      return field;
+    }
+    box = box.Inflated(std::max(2.0, box.Size().maxCoeff()));
+  }
 }
 
 void RunDistance(const MapDistanceFlags& flags) {
@@ -164,10 +193,11 @@ void RunDistance(const MapDistanceFlags& flags) {
     box = box.Inflated(margin);
   } else {
     box = ParseWorkspace(flags.workspace);
+    for (const Eigen::Vector3d& p : points) box = box.Including(p);
   }
 
   const maps::OccupancyMap map = maps::OccupancyMap::Load(ResolveMap(flags.map), options);
-  const maps::DistanceField field = maps::DistanceField::Build(map, box, {.margin = 0.0});
+  const maps::DistanceField field = FieldSeeingTheNearestVoxels(map, box, points);
 
   nlohmann::json list = nlohmann::json::array();
   if (format == OutputFormat::kCsv) std::cout << "x,y,z,distance,gx,gy,gz,cell\n";

@@ -176,7 +176,7 @@ ExitCode RunCampaign(const CampaignFlags& flags) {
         Scenario s = m.base;
         s.start = LoadReferenceStart(starts_path, start_key);
         s.goal = LoadReferenceGoal(goals_path, goal_key);
-        m.queries.emplace_back(start_key + " -> " + goal_key, s);
+        m.queries.emplace_back(fmt::format("{} -> {}", start_key, goal_key), s);
       }
     }
     maps_to_run.push_back(std::move(m));
@@ -229,11 +229,13 @@ ExitCode RunCampaign(const CampaignFlags& flags) {
     int solved = 0;
     int refused = 0;
     int kept = 0;
-    std::size_t violations = 0;
+    int violations = 0;
     std::vector<std::string> refusals;
     for (auto& [query, scenario] : m.queries) {
       if (StopRequested()) break;
       const planner::PlanResult r = planner::Plan(scenario, world);
+      // A path that the planner found but the exact check rejected.
+      if (r.status == planner::PlanStatus::kVerificationFailed) ++violations;
       nlohmann::json row = PlanJson(scenario, r, world_s);
       row["map"] = m.name;
       row["query"] = query;
@@ -244,7 +246,6 @@ ExitCode RunCampaign(const CampaignFlags& flags) {
         total.push_back(r.planning_time_s + r.optimization_time_s);
         if (r.optimized_kept) ++kept;
         const planner::PathFigures& out = r.optimized_kept ? r.after : r.before;
-        violations += out.violations;
         if (r.before.duration_s > 0) {
           duration_gain.push_back(1.0 - out.duration_s / r.before.duration_s);
         }

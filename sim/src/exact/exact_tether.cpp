@@ -187,7 +187,7 @@ void ExactTether::SubStep(double h, double target, double fraction) {
   const ChainStepResult r =
       chain_->Step(h, drum, uav, payout, chain_contacts_, model_->tether.friction);
   contact_count_ = r.contacts;
-  min_step_s_ = std::min(min_step_s_, r.step_s);
+  min_step_s_ = std::min(min_step_s_, h);  // the world's sub-step, shared by the UAV and chain
   uav_force_ = r.f_W_b;
   drum_force_ = r.f_W_a;
   if (r.status != ChainStepStatus::kOk && divergence_.empty()) {

@@ -26,6 +26,7 @@ struct UavRow {
 };
 
 /// One row of ugv.csv.
+// NOLINTNEXTLINE(clang-analyzer-optin.performance.Padding): fields in the columns' order.
 struct UgvRow {
   double t = 0.0;
   Eigen::Vector3d p_WG = Eigen::Vector3d::Zero();    ///< [m].
