@@ -29,3 +29,15 @@ marsupial_test(cli_run_command_test
   DEPS nlohmann_json::nlohmann_json
   LABEL unit)
 add_dependencies(cli_run_command_test marsupial)
+
+marsupial_test(cli_plan_command_test
+  SOURCES plan_command_test.cpp
+  DEPS marsupial::maps
+  LABEL unit)
+add_dependencies(cli_plan_command_test marsupial)
+
+marsupial_test(cli_verify_command_test
+  SOURCES verify_command_test.cpp
+  DEPS marsupial::maps marsupial::mission
+  LABEL unit)
+add_dependencies(cli_verify_command_test marsupial)

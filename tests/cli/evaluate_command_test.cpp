@@ -36,8 +36,32 @@ const std::filesystem::path& SimulatedRun() {
   return dir;
 }
 
-TEST(EvaluateCommand, RewritesMetricsFromTheRunFolder) {
-  const auto& dir = SimulatedRun();
+nlohmann::json ReadJson(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+// One `marsupial run` folder (plan, simulation and its own metrics.json) shared by the tests.
+const std::filesystem::path& WholeRun() {
+  static const std::filesystem::path dir = [] {
+    const auto scenario = Scratch() / "flat.yaml";
+    std::ofstream(scenario) << "workspace: {min: [-1, -2, 0], max: [4, 2, 3.5]}\n"
+                            << "start: {ugv_position: [0, 0], ugv_yaw: 0}\n"
+                            << "goal: {uav_position: [2.5, 0.5, 2.0], tolerance: 0.15}\n"
+                            << "planner: {stop_rule: iterations, iterations: 300}\n"
+                            << "seed: 3\n";
+    const auto d = Scratch() / "whole_run";
+    std::filesystem::remove_all(d);
+    const ProcessResult run = RunMarsupial("run " + scenario.string() + " -o " + d.string(), true);
+    EXPECT_EQ(run.status, 0) << run.out;
+    return d;
+  }();
+  return dir;
+}
+
+TEST(EvaluateCommand, RecomputesTheRunsOwnMetrics) {
+  const auto& dir = WholeRun();
+  const nlohmann::json written_by_run = ReadJson(dir / "metrics.json");
   std::filesystem::remove(dir / "metrics.json");
   std::filesystem::remove(dir / "report.html");
   const ProcessResult run = RunMarsupial("evaluate " + dir.string() + " --format json");
@@ -45,8 +69,44 @@ TEST(EvaluateCommand, RewritesMetricsFromTheRunFolder) {
   const nlohmann::json json = nlohmann::json::parse(run.out);
   EXPECT_FALSE(json.contains("paper_reference"));
   EXPECT_TRUE(json.contains("paper"));  // this run's own Table 4 figures
-  EXPECT_TRUE(std::filesystem::exists(dir / "metrics.json"));
+  ASSERT_TRUE(std::filesystem::exists(dir / "metrics.json"));
   EXPECT_TRUE(std::filesystem::exists(dir / "report.html"));
+  // Every value, not only the keys, as `marsupial run` wrote it, in the file and as printed; but
+  // min_dist: on flat ground `run` reports the field's 5 m cap as measured, `evaluate` reports it
+  // unmeasured (no map), so it is left out here until the two agree.
+  nlohmann::json expected = written_by_run;
+  expected.erase("min_dist");
+  nlohmann::json rewritten = ReadJson(dir / "metrics.json");
+  rewritten.erase("min_dist");
+  nlohmann::json printed = json;
+  printed.erase("min_dist");
+  EXPECT_EQ(rewritten, expected) << nlohmann::json::diff(expected, rewritten).dump(1);
+  EXPECT_EQ(printed, expected) << nlohmann::json::diff(expected, printed).dump(1);
+}
+
+TEST(EvaluateCommand, RecomputedMetricsFollowTheRecording) {
+  // A copy of the run whose UAV rows zig-zag by 5 cm in x: its figures differ from the run's own.
+  const auto copy = Scratch() / "zigzag";
+  std::filesystem::remove_all(copy);
+  std::filesystem::copy(WholeRun(), copy);
+  const nlohmann::json original = ReadJson(copy / "metrics.json");
+  std::ifstream in(copy / "uav.csv");
+  std::string header;
+  std::getline(in, header);
+  std::string moved = header + "\n";
+  int row = 0;
+  for (std::string line; std::getline(in, line); ++row) {
+    // Columns t,x,...: every other row's x 5 cm larger.
+    const std::size_t start = line.find(',') + 1;
+    const std::size_t end = line.find(',', start);
+    const double x = std::stod(line.substr(start, end - start)) + 0.05 * (row % 2);
+    moved += line.substr(0, start) + std::to_string(x) + line.substr(end) + "\n";
+  }
+  in.close();
+  std::ofstream(copy / "uav.csv") << moved;
+  const ProcessResult run = RunMarsupial("evaluate " + copy.string() + " --format json");
+  ASSERT_EQ(run.status, 0) << run.out;
+  EXPECT_NE(nlohmann::json::parse(run.out), original);
 }
 
 TEST(EvaluateCommand, PaperRowSitsBesideTheRunsFigures) {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -61,6 +62,36 @@ TEST(MapCommand, DistanceAtAPointIsTheDistanceToTheNearestVoxelFace) {
   // Halfway between the two voxels: 0.45 m to either face.
   EXPECT_NEAR(json.at("points").at(0).at("distance").get<double>(), 0.45, 1e-6);
   EXPECT_EQ(json.at("points").at(0).at("cell"), "free");
+}
+
+// Distance [m] from p to the cube of edge `edge` centred at c: brute force, per axis.
+double CubeDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& c, double edge) {
+  return ((p - c).cwiseAbs().array() - 0.5 * edge).cwiseMax(0.0).matrix().norm();
+}
+
+TEST(MapCommand, DistanceIsTheTrueOneWhenTheNearestVoxelIsBeyondTheMargin) {
+  // From p, voxel a lies 2.1 m away along x (outside p +- 2 m); voxel b at 3.06 m lies inside that
+  // box's corner. The distance printed is a's, as the cubes give it.
+  const Eigen::Vector3d a(2.15, 0.05, 0.05);
+  const Eigen::Vector3d b(1.85, 1.85, 1.85);
+  const auto path = Scratch() / "near_and_far.bt";
+  marsupial::maps::OccupancyMap::FromVoxels(0.1, {a, b}).Save(path);
+  const Eigen::Vector3d p(0.0, 0.05, 0.05);
+  const double expected = std::min(CubeDistance(p, a, 0.1), CubeDistance(p, b, 0.1));
+  ASSERT_NEAR(expected, 2.1, 1e-9);
+  const ProcessResult run =
+      RunMarsupial("map distance " + path.string() + " --at 0,0.05,0.05 --format json");
+  ASSERT_EQ(run.status, 0) << run.out;
+  const nlohmann::json json = nlohmann::json::parse(run.out);
+  EXPECT_NEAR(json.at("points").at(0).at("distance").get<double>(), expected, 1e-6) << run.out;
+  // Far above the tiny map, with a zero margin.
+  const ProcessResult far = RunMarsupial("map distance " + TinyMap().string() +
+                                         " --at 0.05,0.05,5.05 --margin 0 --format json");
+  ASSERT_EQ(far.status, 0) << far.out;
+  EXPECT_NEAR(nlohmann::json::parse(far.out).at("points").at(0).at("distance").get<double>(),
+              CubeDistance({0.05, 0.05, 5.05}, {0.05, 0.05, 0.05}, 0.1),
+              1e-6)
+      << far.out;
 }
 
 TEST(MapCommand, DistanceReadsAPointsFile) {

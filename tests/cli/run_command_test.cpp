@@ -1,11 +1,14 @@
 // Tests of `marsupial run`: a whole run on flat ground, a refused plan, and bad input.
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <sys/wait.h>
 
 #include "run_marsupial.hpp"
 
@@ -64,6 +67,37 @@ TEST(RunCommand, PlansSimulatesAndReportsOnFlatGround) {
   EXPECT_EQ(targets.at("reached"), targets.at("total"));
   EXPECT_EQ(ReadJson(dir / "plan.json").at("status"), "solved");
   EXPECT_NE(run.out.find("run folder: "), std::string::npos) << run.out;
+}
+
+// Runs the built executable with stdout and stderr on a pseudo-terminal (util-linux `script`).
+ProcessResult RunOnATerminal(const std::string& arguments) {
+  const std::string command = "script -qec '" MARSUPIAL_BINARY_DIR "/cli/marsupial " + arguments +
+                              "' /dev/null < /dev/null";
+  ProcessResult run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
+  const int raw = pclose(pipe);
+  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return run;
+}
+
+TEST(RunCommand, ShowsProgressOnATerminalAndNotInAPipe) {
+  const std::string scenario = FlatScenario("progress", "[2.5, 0.5, 2.0]").string();
+  const ProcessResult terminal =
+      RunOnATerminal("run " + scenario + " -o " + (Scratch() / "progress_tty").string());
+  ASSERT_EQ(terminal.status, 0) << terminal.out;
+  for (const char* stage : {"world ready in ", "planned ", "simulated ", "evaluating"}) {
+    EXPECT_NE(terminal.out.find(stage), std::string::npos) << stage << " in\n" << terminal.out;
+  }
+  EXPECT_NE(terminal.out.find("\r\033[K"), std::string::npos) << terminal.out;
+  const ProcessResult piped =
+      RunMarsupial("run " + scenario + " -o " + (Scratch() / "progress_pipe").string(), true);
+  ASSERT_EQ(piped.status, 0) << piped.out;
+  EXPECT_EQ(piped.out.find("world ready in "), std::string::npos) << piped.out;
+  EXPECT_EQ(piped.out.find("\033[K"), std::string::npos) << piped.out;
 }
 
 TEST(RunCommand, RefusedPlanLeavesThePlanStageAndItsReason) {

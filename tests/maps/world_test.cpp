@@ -50,7 +50,8 @@ TEST(World, LoadWorldFindsTheCompanionFiles) {
   EXPECT_EQ(world.ground.cell_count(), 1u);
   EXPECT_NEAR(*world.ground.HeightAt(-1.05, -1.05), 0.5, 1e-9);
   // The obstacles come from the companion: the floor is not in them.
-  EXPECT_EQ(world.obstacles.Info().occupied_leaves, world.obstacles.Info().occupied_leaves);
+  EXPECT_EQ(world.obstacles.Info().occupied_leaves, 10u);  // the pillar's ten voxels
+  EXPECT_GT(world.map.Info().occupied_leaves, 10u);
   EXPECT_FALSE(world.obstacles.IsOccupied({-1.05, 0.55, -0.05}));
   EXPECT_TRUE(world.map.IsOccupied({-1.05, 0.55, -0.05}));
   EXPECT_NEAR(world.field.Distance({-0.05, 0.55, 0.5}), 0.55, 1e-6);

@@ -1,12 +1,19 @@
 // End-to-end planning on small maps built in code and on a built-in world.
 #include "marsupial/planner/plan.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
+#include <string>
+#include <utility>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "marsupial/catenary/curve.hpp"
+#include "marsupial/catenary/solver.hpp"
 #include "marsupial/maps/builtin_worlds.hpp"
 #include "marsupial/maps/occupancy_map.hpp"
 
@@ -38,6 +45,85 @@ maps::World WallWorld(double wall_height = 1.2) {
                          workspace);
 }
 
+// Distance [m] from p to the nearest of the obstacles' occupied leaves (cubes), by brute force.
+double NearestCube(const std::vector<std::pair<Eigen::Vector3d, double>>& cubes,
+                   const Eigen::Vector3d& p) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& [centre, size] : cubes) {
+    const double d = ((p - centre).cwiseAbs().array() - 0.5 * size).cwiseMax(0.0).matrix().norm();
+    nearest = std::min(nearest, d);
+  }
+  return nearest;
+}
+
+// An independent check of a plan, through neither VerifyPath nor the maps' exact clearances: at
+// every waypoint and at states at most 0.1 m apart between (linearly interpolated), the UAV point
+// and the catenary's points (0.05 m apart) against every occupied cube by brute force, and the
+// UGV body box against the octree with FCL. The catenary's sampling may hide up to half its
+// spacing, so the tether is held to its clearance less 0.025 m.
+::testing::AssertionResult ClearOfTheObstacles(const std::vector<PlannedWaypoint>& path,
+                                               const Scenario& scenario,
+                                               const maps::World& world) {
+  std::vector<std::pair<Eigen::Vector3d, double>> cubes;
+  world.obstacles.ForEachOccupiedLeaf(
+      [&](const Eigen::Vector3d& centre, double size) { cubes.emplace_back(centre, size); });
+  const double spacing = 0.05;
+  const auto check = [&](const PlannedWaypoint& w, double at) -> std::string {
+    const double d_uav = NearestCube(cubes, w.p_WA);
+    if (d_uav < scenario.robot.uav.clearance) {
+      return "UAV " + std::to_string(d_uav) + " m from an obstacle at waypoint " +
+             std::to_string(at);
+    }
+    const Eigen::Matrix3d R_WG = Eigen::AngleAxisd(w.yaw_WG, Eigen::Vector3d::UnitZ()).matrix();
+    const Eigen::Vector3d& size = scenario.robot.ugv.body_size;
+    const double gap = 0.1;  // the body starts this far above the pose point
+    Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+    X_WB.linear() = R_WG;
+    X_WB.translation() = w.p_WG + Eigen::Vector3d(0, 0, gap + 0.5 * (size.z() - gap));
+    const maps::ShapeClearance body =
+        world.collision.Box(X_WB, Eigen::Vector3d(size.x(), size.y(), size.z() - gap), 2.0);
+    if (body.collides || body.distance < scenario.robot.ugv.clearance) {
+      return "UGV body " + std::to_string(body.distance) + " m from an obstacle at waypoint " +
+             std::to_string(at);
+    }
+    const Eigen::Vector3d p_WO = w.p_WG + R_WG * scenario.robot.winch.p_GO;
+    const catenary::Catenary shape =
+        catenary::SolveCatenary({.p_WO = p_WO,
+                                 .p_WA = w.p_WA,
+                                 .length = w.tether_length,
+                                 .weight_per_length = scenario.tether.WeightPerLength(),
+                                 .ground_z = w.p_WG.z()});
+    const int count = static_cast<int>(std::ceil(shape.length / spacing)) + 1;
+    for (const Eigen::Vector3d& q : catenary::SamplePoints(shape, count)) {
+      const double d = NearestCube(cubes, q);
+      if (d < scenario.tether.clearance - 0.5 * spacing) {
+        return "tether " + std::to_string(d) + " m from an obstacle at waypoint " +
+               std::to_string(at);
+      }
+    }
+    return "";
+  };
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const PlannedWaypoint& a = path[i];
+    const PlannedWaypoint& b = i + 1 < path.size() ? path[i + 1] : path[i];
+    const double move = std::max({(b.p_WA - a.p_WA).norm(),
+                                  (b.p_WG - a.p_WG).norm(),
+                                  std::abs(b.tether_length - a.tether_length)});
+    const int states = std::max(1, static_cast<int>(std::ceil(move / 0.1)));
+    for (int k = 0; k < states; ++k) {
+      const double t = static_cast<double>(k) / states;
+      PlannedWaypoint w = a;
+      w.p_WG = a.p_WG + t * (b.p_WG - a.p_WG);
+      w.yaw_WG = a.yaw_WG + t * (b.yaw_WG - a.yaw_WG);
+      w.p_WA = a.p_WA + t * (b.p_WA - a.p_WA);
+      w.tether_length = a.tether_length + t * (b.tether_length - a.tether_length);
+      const std::string failure = check(w, static_cast<double>(i) + t);
+      if (!failure.empty()) return ::testing::AssertionFailure() << failure;
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
 Scenario WallScenario() {
   Scenario s;
   s.workspace = {Eigen::Vector3d(-6, -4, 0), Eigen::Vector3d(6, 4, 5)};
@@ -60,14 +146,11 @@ TEST(Plan, CrossesAWallWithTheUavAndTheTetherAndPassesTheExactCheck) {
     EXPECT_GT(r.waypoints[i].time_s, r.waypoints[i - 1].time_s);
     EXPECT_LT(r.waypoints[i].p_WG.x(), 0.0);  // the UGV stays on its side of the wall
   }
-  // An independent check with the exact voxels finds nothing.
-  std::vector<VerifyWaypoint> path;
-  for (const PlannedWaypoint& w : r.waypoints)
-    path.push_back({w.p_WG, w.yaw_WG, w.p_WA, w.tether_length});
-  const VerifyReport report =
-      VerifyPath(path, world.obstacles, MakeVerifyOptions(scenario), &world.field);
-  EXPECT_TRUE(report.ok()) << report.violations.front().reason;
-  EXPECT_GE(report.minimum.tether, scenario.tether.clearance);
+  // An independent check by brute force finds nothing, and finds the UAV put on the wall's top.
+  EXPECT_TRUE(ClearOfTheObstacles(r.waypoints, scenario, world));
+  std::vector<PlannedWaypoint> broken = r.waypoints;
+  broken[broken.size() / 2].p_WA = {0.15, 0.0, 1.4};
+  EXPECT_FALSE(ClearOfTheObstacles(broken, scenario, world));
   EXPECT_GE(r.time_to_first_solution_s, 0.0);
 }
 
@@ -148,6 +231,7 @@ TEST(Plan, FindsGoalConfigurationsWithTheUgvFarFromTheGoal) {
   ASSERT_EQ(r.status, PlanStatus::kSolved) << ToString(r.status) << ": " << r.reason;
   EXPECT_LE((r.waypoints.back().p_WA - scenario.goal.p_WA).norm(), scenario.goal.tolerance + 1e-9);
   EXPECT_GT((r.waypoints.back().p_WG.head<2>() - scenario.goal.p_WA.head<2>()).norm(), 6.0);
+  EXPECT_TRUE(ClearOfTheObstacles(r.waypoints, scenario, world));
 }
 
 TEST(Plan, PlansTheCorridorBuiltinWorld) {
@@ -161,7 +245,7 @@ TEST(Plan, PlansTheCorridorBuiltinWorld) {
   scenario.goal.p_WA = builtin.uav_goal;
   const PlanResult r = Plan(scenario, world);
   ASSERT_EQ(r.status, PlanStatus::kSolved) << r.reason;
-  EXPECT_EQ(r.after.violations, 0u);
+  EXPECT_TRUE(ClearOfTheObstacles(r.waypoints, scenario, world));
 }
 
 }  // namespace

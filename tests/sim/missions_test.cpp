@@ -1,5 +1,6 @@
 // Whole missions on the ode backend: the paper's scenarios 1-3 on flat ground and the theatre
 // mission on its map, in both winch modes, judged from the recorded CSV rows.
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -23,12 +24,14 @@ const std::filesystem::path kData = MARSUPIAL_SHARED_DATA_DIR;
 
 // The ode backend runs about 3x faster than real time here, so by default (the `long` test in
 // CI) it flies the first `ode_waypoints` of a mission; MARSUPIAL_FULL_MISSIONS=1 (the
-// `acceptance` test) flies them all. Other backends fly whole missions.
+// `acceptance` test) flies them all. Other backends fly whole missions, except under
+// MARSUPIAL_SHORT_MISSIONS=1 (the sanitizer build's `sanitize` test), where every backend flies
+// the shortened ones.
 int WaypointsToFly(TetherBackend backend, int total, int ode_waypoints) {
-  if (backend != TetherBackend::kOde || std::getenv("MARSUPIAL_FULL_MISSIONS") != nullptr) {
-    return total;
-  }
-  return std::min(total, ode_waypoints);
+  const bool shorten =
+      std::getenv("MARSUPIAL_SHORT_MISSIONS") != nullptr ||
+      (backend == TetherBackend::kOde && std::getenv("MARSUPIAL_FULL_MISSIONS") == nullptr);
+  return shorten ? std::min(total, ode_waypoints) : total;
 }
 
 // Skips (returns true) when this build has no such backend.
@@ -81,6 +84,81 @@ double PathLength(const std::vector<Eigen::Vector3d>& points, int dims) {
   return length;
 }
 
+// Longest step between consecutive recorded points [m].
+double LongestStep(const std::vector<Eigen::Vector3d>& points, int dims) {
+  double longest = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    longest = std::max(longest, (points[i] - points[i - 1]).head(dims).norm());
+  }
+  return longest;
+}
+
+// Bounds [m] on the length of any path that passes within `tolerance` [m] of each vertex of
+// `polyline` in turn. Lower: the polyline's length less tolerance × sum_j |u_(j-1) - u_j| over
+// its segments' unit directions u (zero before the first and after the last), since by the
+// convexity of the norm |w + d| >= |w| + u.d for the segment w, its direction u and any change d
+// of its ends. Upper: 4 % and 0.4 m over the polyline, for tracking, settling and drift while
+// holding (measured up to 0.52 m over 800 s, test2's UAV on the ode backend).
+struct LengthBounds {
+  double low = 0.0;
+  double high = 0.0;
+};
+LengthBounds PolylineBounds(const std::vector<Eigen::Vector3d>& polyline,
+                            int dims,
+                            double tolerance) {
+  const double length = PathLength(polyline, dims);
+  double turning = 0.0;
+  Eigen::VectorXd previous = Eigen::VectorXd::Zero(dims);
+  for (std::size_t i = 0; i < polyline.size(); ++i) {
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(dims);
+    if (i + 1 < polyline.size()) {
+      const Eigen::VectorXd w = (polyline[i + 1] - polyline[i]).head(dims);
+      if (w.norm() > 1e-12) u = w.normalized();
+    }
+    turning += (u - previous).norm();
+    previous = u;
+  }
+  return {std::max(0.0, length - tolerance * turning), 1.04 * length + 0.4};
+}
+
+// The recorded path's length within the bounds of its waypoint polyline; the tolerance grows by
+// the longest recorded step, as the samples straddle the point of closest approach.
+::testing::AssertionResult LengthWithinBounds(const std::vector<Eigen::Vector3d>& path,
+                                              const std::vector<Eigen::Vector3d>& polyline,
+                                              int dims,
+                                              double tolerance) {
+  const LengthBounds bounds = PolylineBounds(polyline, dims, tolerance + LongestStep(path, dims));
+  const double length = PathLength(path, dims);
+  if (length >= bounds.low && length <= bounds.high) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure()
+         << "path " << length << " m outside [" << bounds.low << ", " << bounds.high
+         << "] m of the polyline " << PathLength(polyline, dims) << " m";
+}
+
+// The path scaled about its first point by `factor`: its length times factor.
+std::vector<Eigen::Vector3d> Scaled(const std::vector<Eigen::Vector3d>& path, double factor) {
+  std::vector<Eigen::Vector3d> scaled;
+  for (const Eigen::Vector3d& p : path)
+    scaled.push_back(path.front() + factor * (p - path.front()));
+  return scaled;
+}
+
+// The path within its bounds, and (for a polyline of 3 m or more) the same path 10 % shorter or
+// 10 % longer outside them: the bounds are tight enough to fail.
+void ExpectPathWithinTightBounds(const std::vector<Eigen::Vector3d>& path,
+                                 const std::vector<Eigen::Vector3d>& polyline,
+                                 int dims,
+                                 double tolerance,
+                                 const std::string& name) {
+  SCOPED_TRACE(name);
+  EXPECT_TRUE(LengthWithinBounds(path, polyline, dims, tolerance));
+  if (PathLength(polyline, dims) < 3.0) return;
+  const bool short_passes = LengthWithinBounds(Scaled(path, 0.9), polyline, dims, tolerance);
+  const bool long_passes = LengthWithinBounds(Scaled(path, 1.1), polyline, dims, tolerance);
+  EXPECT_FALSE(short_passes && long_passes) << "a path 10 % short and one 10 % long both pass";
+  ::testing::Test::RecordProperty(name + "_path", std::to_string(PathLength(path, dims)));
+}
+
 RunResult Simulate(const Mission& mission,
                    WinchMode mode,
                    TetherBackend backend,
@@ -97,6 +175,20 @@ RunResult Simulate(const Mission& mission,
   run.ugv = Positions(ugv.str());
   run.events = events.str();
   return run;
+}
+
+// The UAV's polyline: from where it started through its waypoints.
+std::vector<Eigen::Vector3d> UavPolyline(const Eigen::Vector3d& start, const Mission& mission) {
+  std::vector<Eigen::Vector3d> polyline{start};
+  for (const Waypoint& w : mission.waypoints) polyline.push_back(w.p_WA);
+  return polyline;
+}
+
+// The UGV's polyline: its waypoints (it starts at the first).
+std::vector<Eigen::Vector3d> UgvPolyline(const Mission& mission) {
+  std::vector<Eigen::Vector3d> polyline;
+  for (const Waypoint& w : mission.waypoints) polyline.push_back(w.p_WG);
+  return polyline;
 }
 
 class ScenarioTest
@@ -116,24 +208,10 @@ TEST_P(ScenarioTest, ReachesEveryTargetAlongTheWaypointPolyline) {
   EXPECT_EQ(run.summary.targets_missed, 0);
 
   // Path lengths against the polyline from the start through the waypoints.
-  const double tolerance = 0.15;
-  const int n = static_cast<int>(mission.waypoints.size());
-  std::vector<Eigen::Vector3d> uav_poly{run.uav.front()};
-  std::vector<Eigen::Vector3d> ugv_poly{mission.waypoints.front().p_WG};
-  for (const Waypoint& w : mission.waypoints) {
-    uav_poly.push_back(w.p_WA);
-    ugv_poly.push_back(w.p_WG);
-  }
-  const double uav_poly_length = PathLength(uav_poly, 3);
-  const double ugv_poly_length = PathLength(ugv_poly, 2);
-  const double uav_length = PathLength(run.uav, 3);
-  const double ugv_length = PathLength(run.ugv, 2);
-  EXPECT_GE(uav_length, uav_poly_length - 2.0 * tolerance * n);
-  EXPECT_LE(uav_length, 1.05 * uav_poly_length + 0.5);
-  EXPECT_GE(ugv_length, ugv_poly_length - 2.0 * tolerance * n);
-  EXPECT_LE(ugv_length, 1.05 * ugv_poly_length + 0.5);
-  RecordProperty("uav_path", std::to_string(uav_length));
-  RecordProperty("ugv_path", std::to_string(ugv_length));
+  const SimConfig defaults;
+  ExpectPathWithinTightBounds(
+      run.uav, UavPolyline(run.uav.front(), mission), 3, defaults.uav_tolerance, "uav");
+  ExpectPathWithinTightBounds(run.ugv, UgvPolyline(mission), 2, defaults.ugv_tolerance, "ugv");
   RecordProperty("sim_time", std::to_string(run.summary.sim_time_s));
 }
 
@@ -168,6 +246,10 @@ TEST_P(TheatreTest, FirstWaypointsOfTheTheatreMissionRunToTheEnd) {
   const RunResult run = Simulate(mission, mode, backend, &world);
   ASSERT_EQ(run.summary.status, SimStatus::kCompleted) << run.summary.message;
   EXPECT_EQ(run.summary.targets_reached, n) << run.events;
+  const SimConfig defaults;
+  ExpectPathWithinTightBounds(
+      run.uav, UavPolyline(run.uav.front(), mission), 3, defaults.uav_tolerance, "uav");
+  ExpectPathWithinTightBounds(run.ugv, UgvPolyline(mission), 2, defaults.ugv_tolerance, "ugv");
 }
 
 INSTANTIATE_TEST_SUITE_P(Theatre,

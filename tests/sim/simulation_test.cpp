@@ -233,7 +233,8 @@ TEST_P(AirborneStart, StartShapeOfTheWrongSizeIsRefused) {
 }
 
 TEST(Simulation, ExactBackendSubStepsAStepLongerThanItsLimit) {
-  // Twice the chain's longest step.
+  // Twice the chain's longest step: the world (UAV and chain together) moves in sub-steps within
+  // the chain's limit; the summary's shortest tether step is the world's sub-step.
   const Model model =
       MakeModel(RobotConfig{}, TetherConfig{}, HoldingSim(TetherBackend::kExact, 0.02));
   const auto run = HoldingRun(model);

@@ -1,0 +1,88 @@
+// Tests of `marsupial plan` and `marsupial plan-campaign` on the real binary: a solved plan, a
+// refusal and no solution (exit 1), and the campaign's table.
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "run_marsupial.hpp"
+#include "wall_world.hpp"
+
+namespace {
+
+using marsupial::testing::ProcessResult;
+using marsupial::testing::RunMarsupial;
+
+std::filesystem::path Scratch() { return marsupial::testing::ScratchDir("cli_plan"); }
+
+// `marsupial plan` over a wall of `wall_height` [m] to `goal`, into Scratch() / name.
+ProcessResult PlanOver(double wall_height,
+                       const std::string& goal,
+                       const std::string& name,
+                       double time_limit_s = 20.0) {
+  const auto map = marsupial::testing::WriteWallMap(Scratch() / (name + ".bt"), wall_height);
+  const auto scenario =
+      marsupial::testing::WriteWallScenario(Scratch() / (name + ".yaml"), map, goal, time_limit_s);
+  const auto dir = Scratch() / name;
+  std::filesystem::remove_all(dir);
+  return RunMarsupial("plan " + scenario.string() + " -o " + dir.string());
+}
+
+TEST(PlanCommand, SolvesOverAWallAndWritesThePlan) {
+  const ProcessResult run = PlanOver(1.2, "[2.0, 0.5, 3.0]", "solved");
+  ASSERT_EQ(run.status, 0) << run.out;
+  EXPECT_EQ(run.out.rfind("solved: ", 0), 0u) << run.out;
+  EXPECT_TRUE(std::filesystem::exists(Scratch() / "solved" / "plan.yaml"));
+  EXPECT_TRUE(std::filesystem::exists(Scratch() / "solved" / "plan.json"));
+}
+
+TEST(PlanCommand, RefusalIsExitOneWithItsReason) {
+  const ProcessResult run = PlanOver(1.2, "[2.0, 0.5, 6.0]", "refused");
+  EXPECT_EQ(run.status, 1) << run.out;
+  EXPECT_EQ(run.out.rfind("goal_outside_workspace: ", 0), 0u) << run.out;
+  EXPECT_NE(run.out.find("outside the workspace"), std::string::npos) << run.out;
+  EXPECT_FALSE(std::filesystem::exists(Scratch() / "refused" / "plan.yaml"));
+}
+
+TEST(PlanCommand, NoSolutionIsExitOne) {
+  // The wall reaches the workspace's top: neither the UAV nor the tether can pass.
+  const ProcessResult run = PlanOver(4.95, "[2.0, 0.5, 3.0]", "unsolved", 2.0);
+  EXPECT_EQ(run.status, 1) << run.out;
+  const bool no_path =
+      run.out.rfind("no_solution: ", 0) == 0 || run.out.rfind("goal_unreachable: ", 0) == 0;
+  EXPECT_TRUE(no_path) << run.out;
+  EXPECT_FALSE(std::filesystem::exists(Scratch() / "unsolved" / "plan.yaml"));
+}
+
+TEST(PlanCampaignCommand, TabulatesABuiltinWorld) {
+  setenv("MARSUPIAL_WORLD_DIR", (Scratch() / "worlds").c_str(), 1);
+  const ProcessResult run =
+      RunMarsupial("plan-campaign " + Scratch().string() + " --only corridor --time-limit 10");
+  ASSERT_EQ(run.status, 0) << run.out;
+  // The header, then corridor: 1 query, feasible, solved, none refused ... and no violation.
+  std::istringstream lines(run.out);
+  std::string header;
+  std::string row;
+  std::getline(lines, header);
+  std::getline(lines, row);
+  EXPECT_EQ(header.rfind("map", 0), 0u) << run.out;
+  EXPECT_EQ(header.substr(header.find_last_not_of(' ') - 3), "viol") << run.out;
+  std::istringstream cells(row);
+  std::string map;
+  int queries = 0;
+  int feasible = 0;
+  int solved = 0;
+  int refused = 0;
+  cells >> map >> queries >> feasible >> solved >> refused;
+  EXPECT_EQ(map, "corridor");
+  EXPECT_EQ(queries, 1);
+  EXPECT_EQ(feasible, 1);
+  EXPECT_EQ(solved, 1);
+  EXPECT_EQ(refused, 0);
+  // The violations column: the last number before the world time.
+  const std::string before_world = row.substr(0, row.find("  (world"));
+  EXPECT_EQ(before_world.substr(before_world.find_last_of(' ') + 1), "0") << row;
+}
+
+}  // namespace
