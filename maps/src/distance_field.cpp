@@ -225,6 +225,7 @@ DistanceField DistanceField::Build(const OccupancyMap& map,
 
   // Obstacle cells (each node's cube of edge `res`): 0, others infinite.
   const bool unknown_occupied = map.options().unknown == UnknownSpace::kOccupied;
+  // NOLINTNEXTLINE(bugprone-narrowing-conversions): float to float; clang-tidy 14 misreads it.
   field.data_.assign(count, unknown_occupied ? 0.0f : kFar);
   auto& data = field.data_;
   const octomap::OcTree& tree = *map.impl().tree;

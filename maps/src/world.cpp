@@ -74,9 +74,14 @@ World MakeFlatWorld(const Box& workspace, double resolution, const WorldOptions&
   workspace.Validate("workspace");
   OccupancyMap map = OccupancyMap::Empty(resolution, options.map);
   const Box floor = workspace.Inflated(options.field.margin);
-  for (double y = floor.min.y() + 0.5 * resolution; y < floor.max.y(); y += resolution) {
-    for (double x = floor.min.x() + 0.5 * resolution; x < floor.max.x(); x += resolution) {
-      map.SetOccupied({x, y, -0.5 * resolution});
+  const Eigen::Vector2d cells = (floor.Size().head<2>() / resolution).array() - 0.5;
+  const int nx = static_cast<int>(std::ceil(cells.x()));
+  const int ny = static_cast<int>(std::ceil(cells.y()));
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      map.SetOccupied({floor.min.x() + (i + 0.5) * resolution,
+                       floor.min.y() + (j + 0.5) * resolution,
+                       -0.5 * resolution});
     }
   }
   map.Prune();

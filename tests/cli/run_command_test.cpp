@@ -1,14 +1,12 @@
-// Tests of `marsupial run`: a whole run on flat ground, a refused plan, and bad input.
+// Tests of `marsupial run`: a whole run on flat ground, progress on a terminal only, a refused
+// plan, and bad input.
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
 #include "run_marsupial.hpp"
 
@@ -71,17 +69,8 @@ TEST(RunCommand, PlansSimulatesAndReportsOnFlatGround) {
 
 // Runs the built executable with stdout and stderr on a pseudo-terminal (util-linux `script`).
 ProcessResult RunOnATerminal(const std::string& arguments) {
-  const std::string command = "script -qec '" MARSUPIAL_BINARY_DIR "/cli/marsupial " + arguments +
-                              "' /dev/null < /dev/null";
-  ProcessResult run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-  const int raw = pclose(pipe);
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return run;
+  return marsupial::testing::RunShell("script -qec '" MARSUPIAL_BINARY_DIR "/cli/marsupial " +
+                                      arguments + "' /dev/null < /dev/null");
 }
 
 TEST(RunCommand, ShowsProgressOnATerminalAndNotInAPipe) {

@@ -1,4 +1,5 @@
-// RunMarsupial: runs the built `marsupial` executable and captures its output and exit status;
+// RunShell, RunMarsupial: run a command line or the built `marsupial` executable and capture its
+// output and exit status;
 // ScratchDir: where a test writes its files.
 #pragma once
 
@@ -23,10 +24,8 @@ struct ProcessResult {
   std::string out;  // stdout, with stderr appended when requested
 };
 
-// Runs the built executable with `arguments`; stderr is captured into `out` or dropped.
-inline ProcessResult RunMarsupial(const std::string& arguments, bool with_stderr = false) {
-  const std::string command = std::string(MARSUPIAL_BINARY_DIR "/cli/marsupial ") + arguments +
-                              (with_stderr ? " 2>&1" : " 2>/dev/null");
+// Runs a shell command line and captures its stdout and exit status.
+inline ProcessResult RunShell(const std::string& command) {
   ProcessResult run;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return run;
@@ -36,6 +35,12 @@ inline ProcessResult RunMarsupial(const std::string& arguments, bool with_stderr
   const int raw = pclose(pipe);
   run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return run;
+}
+
+// Runs the built executable with `arguments`; stderr is captured into `out` or dropped.
+inline ProcessResult RunMarsupial(const std::string& arguments, bool with_stderr = false) {
+  return RunShell(std::string(MARSUPIAL_BINARY_DIR "/cli/marsupial ") + arguments +
+                  (with_stderr ? " 2>&1" : " 2>/dev/null"));
 }
 
 }  // namespace marsupial::testing
