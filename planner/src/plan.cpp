@@ -84,6 +84,7 @@ std::string StateProblem(const StateCheck& check, const FeasibilityOptions& opti
 
 std::vector<VerifyWaypoint> ToVerify(const std::vector<PlannedWaypoint>& waypoints) {
   std::vector<VerifyWaypoint> out;
+  out.reserve(waypoints.size());
   for (const PlannedWaypoint& w : waypoints) {
     out.push_back(
         {.p_WG = w.p_WG, .yaw_WG = w.yaw_WG, .p_WA = w.p_WA, .tether_length = w.tether_length});
@@ -205,7 +206,7 @@ class StateCache {
       const std::lock_guard<std::mutex> lock(mutex_);
       if (const auto it = map_.find(key); it != map_.end()) return it->second;
     }
-    const StateCheck check = checker_.CheckState(s.ugv, s.uav);
+    StateCheck check = checker_.CheckState(s.ugv, s.uav);
     const std::lock_guard<std::mutex> lock(mutex_);
     if (map_.size() >= kCapacity) {
       // Keep the inserted states, drop the rest.
