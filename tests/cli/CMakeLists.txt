@@ -32,9 +32,15 @@ add_dependencies(cli_run_command_test marsupial)
 
 marsupial_test(cli_plan_command_test
   SOURCES plan_command_test.cpp
-  DEPS nlohmann_json::nlohmann_json
-  LABEL long)
+  DEPS marsupial::maps nlohmann_json::nlohmann_json
+  LABEL unit)
 add_dependencies(cli_plan_command_test marsupial)
+
+marsupial_test(cli_verify_command_test
+  SOURCES verify_command_test.cpp
+  DEPS marsupial::maps marsupial::mission
+  LABEL unit)
+add_dependencies(cli_verify_command_test marsupial)
 
 marsupial_test(cli_world_consistency_test
   SOURCES world_consistency_test.cpp

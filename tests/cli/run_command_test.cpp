@@ -1,4 +1,5 @@
-// Tests of `marsupial run`: a whole run on flat ground, a refused plan, and bad input.
+// Tests of `marsupial run`: a whole run on flat ground, progress on a terminal only, a refused
+// plan, and bad input.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -100,6 +101,28 @@ TEST(RunCommand, ARunThatIsNotValidatedPrintsItsReasonsAndExitsOne) {
   EXPECT_EQ(reason.rfind("UAV tracking error up to ", 0), 0u) << reason;
   EXPECT_NE(run.out.find("not validated ("), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("  " + reason), std::string::npos) << run.out;
+}
+
+// Runs the built executable with stdout and stderr on a pseudo-terminal (util-linux `script`).
+ProcessResult RunOnATerminal(const std::string& arguments) {
+  return marsupial::testing::RunShell("script -qec '" MARSUPIAL_BINARY_DIR "/cli/marsupial " +
+                                      arguments + "' /dev/null < /dev/null");
+}
+
+TEST(RunCommand, ShowsProgressOnATerminalAndNotInAPipe) {
+  const std::string scenario = FlatScenario("progress", "[2.5, 0.5, 2.0]").string();
+  const ProcessResult terminal =
+      RunOnATerminal("run " + scenario + " -o " + (Scratch() / "progress_tty").string());
+  ASSERT_EQ(terminal.status, 0) << terminal.out;
+  for (const char* stage : {"world ready in ", "planned ", "simulated ", "evaluating"}) {
+    EXPECT_NE(terminal.out.find(stage), std::string::npos) << stage << " in\n" << terminal.out;
+  }
+  EXPECT_NE(terminal.out.find("\r\033[K"), std::string::npos) << terminal.out;
+  const ProcessResult piped =
+      RunMarsupial("run " + scenario + " -o " + (Scratch() / "progress_pipe").string(), true);
+  ASSERT_EQ(piped.status, 0) << piped.out;
+  EXPECT_EQ(piped.out.find("world ready in "), std::string::npos) << piped.out;
+  EXPECT_EQ(piped.out.find("\033[K"), std::string::npos) << piped.out;
 }
 
 TEST(RunCommand, RefusedPlanLeavesThePlanStageAndItsReason) {

@@ -18,8 +18,9 @@ marsupial_test(eval_validation_test
   DEPS marsupial::eval marsupial::planner marsupial::sim
   LABEL unit)
 
-# report.html of a whole run opened in headless Chromium (Debian chromium, from scripts/setup).
-if(TARGET marsupial)
+# report.html of a whole run opened in headless Chromium (Debian chromium, from scripts/setup);
+# not defined under the sanitizers (Node.js and Chromium are not instrumented).
+if(TARGET marsupial AND NOT MARSUPIAL_SANITIZE)
   find_program(MARSUPIAL_NODE node REQUIRED)
   add_test(NAME eval_report_browser_test
            COMMAND ${CMAKE_COMMAND} -DMARSUPIAL=$<TARGET_FILE:marsupial> -DNODE=${MARSUPIAL_NODE}

@@ -46,7 +46,7 @@ maps::World WallWorld() {
   return maps::MakeWorld(maps::OccupancyMap::FromVoxels(0.1, all),
                          maps::OccupancyMap::FromVoxels(0.1, obstacles),
                          maps::OccupancyMap::FromVoxels(0.1, floor),
-                         maps::Box{Vector3d(-4, -3, 0), Vector3d(4, 3, 4)});
+                         Box{Vector3d(-4, -3, 0), Vector3d(4, 3, 4)});
 }
 
 const maps::World& World() {

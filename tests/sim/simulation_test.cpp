@@ -238,7 +238,8 @@ TEST_P(AirborneStart, StartShapeOfTheWrongSizeIsRefused) {
 }
 
 TEST(Simulation, ExactBackendSubStepsAStepLongerThanItsLimit) {
-  // Twice the chain's longest step.
+  // Twice the chain's longest step: the world (UAV and chain together) moves in sub-steps within
+  // the chain's limit; the summary's shortest tether step is the world's sub-step.
   const Model model =
       MakeModel(RobotConfig{}, TetherConfig{}, HoldingSim(TetherBackend::kExact, 0.02));
   const auto run = HoldingRun(model);
@@ -434,7 +435,7 @@ maps::World WallWorld() {
       }
     }
   }
-  const maps::Box workspace{Eigen::Vector3d(-2, -4, 0), Eigen::Vector3d(5, 4, 5)};
+  const Box workspace{Eigen::Vector3d(-2, -4, 0), Eigen::Vector3d(5, 4, 5)};
   return maps::MakeWorld(
       maps::OccupancyMap::FromVoxels(0.1, occupied), std::nullopt, std::nullopt, workspace);
 }
@@ -504,7 +505,7 @@ maps::World BoxWorld() {
   }
   std::vector<Eigen::Vector3d> all = floor;
   all.insert(all.end(), box.begin(), box.end());
-  const maps::Box workspace{Eigen::Vector3d(-2, -3, 0), Eigen::Vector3d(5, 3, 4)};
+  const Box workspace{Eigen::Vector3d(-2, -3, 0), Eigen::Vector3d(5, 3, 4)};
   return maps::MakeWorld(maps::OccupancyMap::FromVoxels(0.1, all),
                          maps::OccupancyMap::FromVoxels(0.1, box),
                          maps::OccupancyMap::FromVoxels(0.1, floor),
