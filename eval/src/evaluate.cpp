@@ -181,7 +181,9 @@ Evaluation EvaluateRun(const RunFolder& run, const maps::World* world) {
   e.metrics =
       ComputeMetrics(run.recording, MakeEvaluationSetup(run.config, run.mission), world, sim_time);
   if (run.summary) {
-    AddSimulationStatus(run.summary->status, run.summary->message, &e.metrics.validation);
+    AddSimulationStatus(std::string(EnumName(run.summary->summary.status)),
+                        run.summary->summary.message,
+                        &e.metrics.validation);
   }
   e.outcome = MakeRunOutcome(run, e.metrics);
   WriteFileAtomically(dir / "metrics.json", FormatMetricsJson(e.metrics, e.outcome));

@@ -677,7 +677,7 @@ bool Simulation::Impl::ServeLiveCommand() {
                                 (ugv.p_WG.head<2>() - ugv_command.p_WG).norm(),
                                 std::abs(winch.length - target_length));
   if (at_target || t - live_start > model.sim.waypoint_timeout_s) {
-    Emit(at_target ? "live_target_reached" : "live_target_missed", wp, e_uav);
+    Emit(at_target ? SimEvent::kLiveTargetReached : SimEvent::kLiveTargetMissed, wp, e_uav);
     live_uav.reset();
     live_ugv.reset();
     live_length.reset();

@@ -275,7 +275,7 @@ TEST(ValidateRun, AMissionWithoutTimesReportsTrackingWithoutJudgingIt) {
 }
 
 // Recording of one state: the UAV, the UGV and the tether on the catenary verify checks.
-Recording OneState(const planner::VerifyWaypoint& s, const EvaluationSetup& setup) {
+Recording OneState(const Waypoint& s, const EvaluationSetup& setup) {
   Recording r;
   r.uav.push_back({.t = 0.0, .p_WA = s.p_WA});
   r.ugv.push_back({.t = 0.0, .p_WG = s.p_WG, .yaw = s.yaw_WG, .tether_length = s.tether_length});
@@ -305,7 +305,7 @@ TEST(ValidateRun, ClearancesAgreeWithVerifyOnTheSameStates) {
       z(1.0, 2.8), yaw(-M_PI, M_PI), slack(1.01, 1.3);
   int near = 0;
   for (int i = 0; i < 40; ++i) {
-    planner::VerifyWaypoint s;
+    Waypoint s;
     s.p_WG = Vector3d(ugv_x(rng), y(rng), 0.0);
     s.yaw_WG = yaw(rng);
     s.p_WA = Vector3d(uav_x(rng), y(rng), z(rng));

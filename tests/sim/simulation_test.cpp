@@ -380,9 +380,9 @@ class CommandOnTheLaw final : public CommandSource {
   bool sent_ = false;
 };
 
-double EventValue(const std::vector<EventRow>& events, const std::string& name) {
+double EventValue(const std::vector<EventRow>& events, SimEvent kind) {
   for (const EventRow& e : events) {
-    if (e.event == name) return e.value;
+    if (e.event == kind) return e.value;
   }
   return std::nan("");
 }
@@ -399,18 +399,18 @@ TEST(Simulation, LiveCommandPausesTheLawWhichResumesWhereItPaused) {
   bool law_moved_while_paused = false;
   while (sim.Step() == SimStatus::kRunning) {
     for (EventRow& e : sim.TakeEvents()) {
-      if (e.event == "law_paused") frozen = e.value;
-      if (e.event == "law_resumed") frozen = NAN;
+      if (e.event == SimEvent::kLawPaused) frozen = e.value;
+      if (e.event == SimEvent::kLawResumed) frozen = NAN;
       events.push_back(std::move(e));
     }
     if (!std::isnan(frozen) && *sim.law_time() != frozen) law_moved_while_paused = true;
   }
   for (EventRow& e : sim.TakeEvents()) events.push_back(std::move(e));
-  const double paused = EventValue(events, "law_paused");
-  const double resumed = EventValue(events, "law_resumed");
+  const double paused = EventValue(events, SimEvent::kLawPaused);
+  const double resumed = EventValue(events, SimEvent::kLawResumed);
   const double reached_at = [&] {
     for (const EventRow& e : events) {
-      if (e.event == "live_target_reached") return e.t;
+      if (e.event == SimEvent::kLiveTargetReached) return e.t;
     }
     return std::nan("");
   }();
@@ -465,7 +465,7 @@ WallRun FlyAtTheWall(bool body_contact, const Eigen::Vector3d& target) {
   WallRun out;
   while (run.Step() == SimStatus::kRunning) out.max_x = std::max(out.max_x, run.uav().p_WA.x());
   out.end = run.uav().p_WA;
-  for (const EventRow& e : run.TakeEvents()) out.events += e.event + "\n";
+  for (const EventRow& e : run.TakeEvents()) out.events += std::string(EnumName(e.event)) + "\n";
   return out;
 }
 
