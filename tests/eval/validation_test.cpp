@@ -177,9 +177,11 @@ fs::path WriteFolder(const std::string& name, const Rows& rows) {
   Write(dir / "tether.csv", tether);
   Write(dir / "events.csv", events);
   Write(dir / "summary.json",
-        R"({"status": "completed", "message": "", "sim_time": 14.0, "wall_time": 1.0,
-            "real_time_factor": 14.0, "targets_reached": 3, "targets_total": 3,
-            "backend": "exact"})");
+        R"({"schema": "marsupial-summary/1", "status": "completed", "message": "",
+            "sim_time": 14.0, "wall_time": 1.0, "real_time_factor": 14.0, "targets_reached": 3,
+            "targets_missed": 0, "targets_total": 3, "backend": "exact", "step": 0.001,
+            "steps": 14000, "tether_step_min": 0.001, "winch_mode": "rtta",
+            "tracking": "trajectory"})");
   return dir;
 }
 
