@@ -118,7 +118,6 @@ class ProgressRecorder final : public sim::Recorder {
   Clock::time_point last_{};
 };
 
-
 ExitCode RunAll(const RunFlags& flags) {
   if (!flags.scenario.empty() && !flags.world.empty()) {
     throw InputError("--world", flags.world, "cannot be given with a scenario file");
@@ -191,7 +190,7 @@ ExitCode RunAll(const RunFlags& flags) {
   std::cout << "run folder: " << options.output_dir.string()
             << " (report: " << (options.output_dir / "report.html").string() << ")\n";
   return result.ok && evaluation.metrics.validation.validated ? ExitCode::kSuccess
-                                                               : ExitCode::kExpectedFailure;
+                                                              : ExitCode::kExpectedFailure;
 }
 
 }  // namespace

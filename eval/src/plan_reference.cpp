@@ -46,10 +46,9 @@ LawClock ReadLawClock(const Recording& recording) {
 
 PlanReference::PlanReference(const std::vector<Waypoint>& waypoints, LawClock clock)
     : clock_(std::move(clock)) {
-  const bool timed = !waypoints.empty() &&
-                     std::all_of(waypoints.begin(), waypoints.end(), [](const Waypoint& w) {
-                       return w.time_s;
-                     });
+  const bool timed =
+      !waypoints.empty() &&
+      std::all_of(waypoints.begin(), waypoints.end(), [](const Waypoint& w) { return w.time_s; });
   if (!timed) return;
   Mission mission;
   for (const Waypoint& w : waypoints) {

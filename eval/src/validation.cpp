@@ -136,9 +136,9 @@ void MeasureClearances(const Recording& r,
 // The planned state at recorded time t: the time law's, or for a plan without times the
 // waypoint the UAV was sent to then.
 std::optional<Waypoint> PlannedAt(const Recording& r,
-                                         const EvaluationSetup& setup,
-                                         const PlanReference& reference,
-                                         double t) {
+                                  const EvaluationSetup& setup,
+                                  const PlanReference& reference,
+                                  double t) {
   if (reference.timed()) return reference.At(t);
   if (r.uav.empty() || setup.waypoints.empty()) return std::nullopt;
   const int k = r.uav[NearestInTime(r.uav, t)].waypoint;

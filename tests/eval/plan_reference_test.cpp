@@ -24,7 +24,8 @@ std::vector<Waypoint> TwoWaypoints() {
 TEST(ReadLawClock, StartsAtLawStartElseAirborneElseZero) {
   Recording r;
   EXPECT_EQ(ReadLawClock(r).start_s, 0.0);
-  r.events = {{.t = 0.0, .kind = sim::SimEvent::kStart}, {.t = 3.5, .kind = sim::SimEvent::kAirborne}};
+  r.events = {{.t = 0.0, .kind = sim::SimEvent::kStart},
+              {.t = 3.5, .kind = sim::SimEvent::kAirborne}};
   EXPECT_EQ(ReadLawClock(r).start_s, 3.5);
   r.events.push_back({.t = 4.25, .kind = sim::SimEvent::kLawStart});
   EXPECT_EQ(ReadLawClock(r).start_s, 4.25);
@@ -74,9 +75,9 @@ TEST(PlanReference, IsUntimedWhenAWaypointHasNoTime) {
 TEST(PlannedCatenary, RestsOnTheGroundAtTheUgvsHeight) {
   const EvaluationSetup setup;
   const Waypoint w{.p_WG = Vector3d(0, 0, 0.5),
-                          .yaw_WG = 0.0,
-                          .p_WA = Vector3d(1, 0, 0.6),
-                          .tether_length = 4.0};
+                   .yaw_WG = 0.0,
+                   .p_WA = Vector3d(1, 0, 0.6),
+                   .tether_length = 4.0};
   const catenary::Catenary c = PlannedCatenary(w, setup);
   EXPECT_EQ(c.status, catenary::CatenaryStatus::kTouchesGround);
   EXPECT_NEAR(c.p_WO.z(), 0.5 + setup.p_GO.z(), 1e-12);

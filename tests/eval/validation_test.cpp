@@ -253,13 +253,14 @@ TEST(ValidateRun, AMissedWaypointIsNotValidated) {
 TEST(ValidateRun, TrackingBeyondItsLimitIsNotValidated) {
   Rows rows = FollowingRows();
   for (auto& r : rows.uav) {
-    if (r[0] > 5.0 && r[0] < 7.0) r[2] += 0.15;  // 0.15 m sideways, the limit is 0.1 m
+    if (r[0] > 5.0 && r[0] < 7.0) r[2] += 0.15;     // 0.15 m sideways, the limit is 0.1 m
     if (std::abs(r[0] - 6.0) < 1e-9) r[2] += 0.03;  // the largest, 0.18 m at 6 s
   }
   const Validation v = Evaluate("tracking", rows);
   EXPECT_FALSE(v.validated);
   ASSERT_EQ(v.reasons.size(), 1u) << Joined(v.reasons);
-  EXPECT_TRUE(HasReason(v, "UAV tracking error up to 0.180 m at t = 6.00 s against the time law (limit 0.100"))
+  EXPECT_TRUE(HasReason(
+      v, "UAV tracking error up to 0.180 m at t = 6.00 s against the time law (limit 0.100"))
       << Joined(v.reasons);
 }
 

@@ -146,8 +146,8 @@ TEST(FeasibilityChecker, ShortestTetherAgreesWithADenseCheckOfItsCatenary) {
       const int count = static_cast<int>(std::ceil(length / 0.01)) + 1;
       return checker.TetherClearance(checker.TetherPoints(p_WO, p_WA, length, 0.0, count));
     };
-    const double min_length = std::max(options.min_slack_ratio * (p_WA - p_WO).norm(),
-                                       options.min_tether_length);
+    const double min_length =
+        std::max(options.min_slack_ratio * (p_WA - p_WO).norm(), options.min_tether_length);
     const std::optional<double> length = checker.ShortestTether(p_WO, p_WA, 0.0);
     if (length) {
       ++found;

@@ -11,10 +11,10 @@
 
 #include "marsupial/eval/recording.hpp"
 #include "marsupial/eval/statistics.hpp"
-#include "marsupial/maps/ugv_body.hpp"
-#include "marsupial/mission/mission.hpp"
 #include "marsupial/eval/validation.hpp"
+#include "marsupial/maps/ugv_body.hpp"
 #include "marsupial/mission/eval_config.hpp"
+#include "marsupial/mission/mission.hpp"
 
 namespace marsupial::maps {
 struct World;
