@@ -218,4 +218,14 @@ void OccupancyMap::Save(const std::filesystem::path& path) const {
   WriteFileAtomically(path, out.str());
 }
 
+bool OccupiedWithin(const OccupancyMap& inner, const OccupancyMap& outer) {
+  if (inner.resolution() != outer.resolution()) return false;
+  bool within = true;
+  inner.ForEachOccupiedVoxel(
+      inner.Info().occupied_bounds, [&](const Eigen::Vector3d& centre, double /*size*/) {
+        within = within && outer.Query(centre) == OccupancyMap::Cell::kOccupied;
+      });
+  return within;
+}
+
 }  // namespace marsupial::maps

@@ -58,6 +58,7 @@ World MakeWorld(OccupancyMap map,
   workspace.Validate("workspace");
   Ground ground = traversability ? Ground::FromTraversabilityMap(*traversability, options.ground)
                                  : Ground::Derive(map, options.ground);
+  const bool obstacles_in_map = !obstacles || OccupiedWithin(*obstacles, map);
   OccupancyMap without_ground = obstacles ? std::move(*obstacles) : WithoutGround(map, ground);
   DistanceField field = DistanceField::Build(without_ground, workspace, options.field);
   CollisionChecker collision(without_ground);
@@ -68,7 +69,8 @@ World MakeWorld(OccupancyMap map,
                .ground = std::move(ground),
                .workspace = workspace,
                .collision = std::move(collision),
-               .voxels = std::move(voxels)};
+               .voxels = std::move(voxels),
+               .obstacles_in_map = obstacles_in_map};
 }
 
 World MakeFlatWorld(const Box& workspace, double resolution, const WorldOptions& options) {

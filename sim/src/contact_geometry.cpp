@@ -18,6 +18,7 @@ constexpr double kCacheSlack = 0.1;
 ContactGeometry::ContactGeometry(const Model& model) : friction_(model.tether.friction) {
   if (model.world != nullptr) {
     map_ = &model.world->map;
+    if (!model.world->obstacles_in_map) extra_ = &model.world->obstacles;
   } else if (model.ground_plane) {
     plane_z_ = 0.0;
   }
@@ -41,7 +42,7 @@ void ContactGeometry::BoxesNear(const Eigen::Vector3d& a,
                                 std::vector<ContactBox>* boxes) const {
   boxes->clear();
   if (map_ == nullptr) return;
-  const auto& map = *static_cast<const maps::OccupancyMap*>(map_);
+  const maps::OccupancyMap& map = *map_;
   const double half_voxel = 0.5 * map.resolution();
   const double reach = radius + margin + half_voxel;
   const Eigen::Vector3d lo = a.cwiseMin(b).array() - reach;
@@ -58,6 +59,12 @@ void ContactGeometry::BoxesNear(const Eigen::Vector3d& a,
     map.ForEachOccupiedVoxel(region, [&](const Eigen::Vector3d& centre, double size) {
       cache->boxes.push_back({centre, size});
     });
+    if (extra_ != nullptr) {
+      extra_->ForEachOccupiedVoxel(region, [&](const Eigen::Vector3d& centre, double size) {
+        if (map.Query(centre) != maps::OccupancyMap::Cell::kOccupied)
+          cache->boxes.push_back({centre, size});
+      });
+    }
   }
   // A cube can touch the capsule only if its centre is within its half diagonal plus the reach.
   for (const ContactBox& box : cache->boxes) {

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "marsupial/maps/occupancy_map.hpp"
 #include "marsupial/sim/model.hpp"
 
 namespace marsupial::sim {
@@ -24,7 +25,8 @@ struct ContactCache {
   std::vector<ContactBox> boxes;
 };
 
-/// The ground plane (flat worlds) and the occupied voxels of the model's map (ground included).
+/// The ground plane (flat worlds), or the occupied voxels of the model's map (ground included)
+/// and of its obstacles where they are not in the map (an explicit obstacles file).
 class ContactGeometry {
  public:
   explicit ContactGeometry(const Model& model);
@@ -44,7 +46,8 @@ class ContactGeometry {
                  std::vector<ContactBox>* boxes) const;
 
  private:
-  const void* map_ = nullptr;  // maps::OccupancyMap of the world, when there is one.
+  const maps::OccupancyMap* map_ = nullptr;    // The world's map, when there is one.
+  const maps::OccupancyMap* extra_ = nullptr;  // Its obstacles, when not all in the map.
   std::optional<double> plane_z_;
   double friction_ = 0.5;
 };

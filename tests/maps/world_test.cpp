@@ -55,6 +55,22 @@ TEST(World, LoadWorldFindsTheCompanionFiles) {
   EXPECT_FALSE(world.obstacles.IsOccupied({-1.05, 0.55, -0.05}));
   EXPECT_TRUE(world.map.IsOccupied({-1.05, 0.55, -0.05}));
   EXPECT_NEAR(world.field.Distance({-0.05, 0.55, 0.5}), 0.55, 1e-6);
+  EXPECT_TRUE(world.obstacles_in_map);
+}
+
+TEST(World, KnowsWhenAnObstaclesFileHoldsMoreThanTheMap) {
+  const Box workspace{{-1.5, -1.5, 0.0}, {1.5, 1.5, 2.0}};
+  // The pillar's voxels and one more, at (-0.55, -0.55, 0.55), that the map lacks.
+  std::vector<Eigen::Vector3d> obstacles;
+  for (double z = 0.05; z < 1.0; z += 0.1) obstacles.emplace_back(0.55, 0.55, z);
+  const World within = MakeWorld(
+      FloorAndPillar(), OccupancyMap::FromVoxels(0.1, obstacles), std::nullopt, workspace);
+  EXPECT_TRUE(within.obstacles_in_map);
+  obstacles.emplace_back(-0.55, -0.55, 0.55);
+  const World beyond = MakeWorld(
+      FloorAndPillar(), OccupancyMap::FromVoxels(0.1, obstacles), std::nullopt, workspace);
+  EXPECT_FALSE(beyond.obstacles_in_map);
+  EXPECT_TRUE(MakeWorld(FloorAndPillar(), std::nullopt, std::nullopt, workspace).obstacles_in_map);
 }
 
 TEST(World, BadInputsAreInputErrors) {

@@ -12,6 +12,12 @@ marsupial_test(sim_exact_chain_test
   DEPS marsupial::sim PkgConfig::ODE
   LABEL unit)
 
+marsupial_test(sim_contact_geometry_test
+  SOURCES contact_geometry_test.cpp
+  DEPS marsupial::sim
+  LABEL unit)
+target_include_directories(sim_contact_geometry_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
+
 marsupial_test(sim_exact_tether_test
   SOURCES exact_tether_test.cpp
   DEPS marsupial::sim
@@ -42,10 +48,21 @@ set_tests_properties(sim_missions_full_test PROPERTIES
   TIMEOUT 10800
   ENVIRONMENT MARSUPIAL_FULL_MISSIONS=1
   SKIP_REGULAR_EXPRESSION "${MARSUPIAL_GTEST_SKIPPED}")
-# The same missions shortened on every backend, for the sanitizer build (label sanitize).
-add_test(NAME sim_missions_short_test COMMAND sim_missions_test)
-set_tests_properties(sim_missions_short_test PROPERTIES
-  LABELS sanitize
-  TIMEOUT 3600
-  ENVIRONMENT MARSUPIAL_SHORT_MISSIONS=1
-  SKIP_REGULAR_EXPRESSION "${MARSUPIAL_GTEST_SKIPPED}")
+# The same missions shortened on every backend, for the sanitizer build (label sanitize), in
+# four parts that ctest can run side by side.
+foreach(part IN ITEMS paper_ode paper_exact theatre_ode theatre_exact)
+  string(REPLACE "_" ";" words "${part}")
+  list(GET words 0 suite)
+  list(GET words 1 backend)
+  set(filter "PaperScenarios/*_${backend}")
+  if(suite STREQUAL "theatre")
+    set(filter "Theatre/*_${backend}")
+  endif()
+  add_test(NAME sim_missions_short_${part}_test
+           COMMAND sim_missions_test --gtest_filter=${filter})
+  set_tests_properties(sim_missions_short_${part}_test PROPERTIES
+    LABELS sanitize
+    TIMEOUT 3600
+    ENVIRONMENT MARSUPIAL_SHORT_MISSIONS=1
+    SKIP_REGULAR_EXPRESSION "${MARSUPIAL_GTEST_SKIPPED}")
+endforeach()

@@ -108,4 +108,7 @@ class OccupancyMap {
   std::unique_ptr<Impl> impl_;
 };
 
+/// True when every occupied voxel of `inner` is occupied in `outer` (same resolution).
+bool OccupiedWithin(const OccupancyMap& inner, const OccupancyMap& outer);
+
 }  // namespace marsupial::maps

@@ -34,6 +34,8 @@ struct World {
   CollisionChecker collision;  ///< Exact shape queries against `obstacles`.
   /// The voxels of `obstacles` within kVoxelMargin of the workspace, for exact body distances.
   VoxelIndex voxels;
+  /// Every obstacle voxel is occupied in `map` too (false when an obstacles file holds more).
+  bool obstacles_in_map = true;
 
   static constexpr double kVoxelMargin = 2.0;  ///< [m].
 };
