@@ -17,6 +17,7 @@ option(MARSUPIAL_BUILD_TESTS "Build the tests" ${marsupial_is_top_level})
 option(MARSUPIAL_BUILD_BENCH "Build the benchmarks" ${marsupial_is_top_level})
 option(MARSUPIAL_BUILD_EXAMPLES "Build the examples" ${marsupial_is_top_level})
 option(MARSUPIAL_WERROR "Treat warnings as errors" OFF)
+option(MARSUPIAL_BUILD_FUZZ "Build the libFuzzer targets of the file readers (clang)" OFF)
 set(MARSUPIAL_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
 find_program(MARSUPIAL_CCACHE ccache)
@@ -31,6 +32,11 @@ if(MARSUPIAL_SANITIZE)
   # Eigen picks a different allocator under AddressSanitizer; matrices allocated inside the
   # uninstrumented libceres are then freed by the wrong one. glibc's malloc is aligned enough.
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
+
+if(MARSUPIAL_BUILD_FUZZ)
+  # Coverage for libFuzzer in every library; the fuzz targets link the fuzzer itself.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 include(cmake/marsupial.cmake)
@@ -57,4 +63,7 @@ if(MARSUPIAL_BUILD_BENCH)
 endif()
 if(MARSUPIAL_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(MARSUPIAL_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -26,29 +26,41 @@ add_custom_target(marsupial_build_revision
   BYPRODUCTS ${build_revision}
   COMMENT "Reading the source revision"
   VERBATIM)
+# Reading a run folder's files back (run_folder.hpp, summary_file.hpp) links only mission, so a
+# reader (and its fuzz target, fuzz/) builds without the planner and the simulator: it compiles
+# against the simulator's headers for the event, status and summary types, all inline.
+marsupial_module(eval_files
+  SOURCES
+    src/csv_table.cpp
+    src/json_fields.cpp
+    src/run_folder.cpp
+    src/summary_file.cpp
+  PUBLIC_DEPS marsupial::mission Eigen3::Eigen
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+target_include_directories(marsupial_eval_files
+  PUBLIC $<TARGET_PROPERTY:marsupial_sim,INTERFACE_INCLUDE_DIRECTORIES>
+         $<TARGET_PROPERTY:marsupial_maps,INTERFACE_INCLUDE_DIRECTORIES>
+         $<TARGET_PROPERTY:marsupial_catenary,INTERFACE_INCLUDE_DIRECTORIES>)
+
 marsupial_module(eval
   SOURCES
     src/build_info.cpp
     src/csv_recorder.cpp
-    src/csv_table.cpp
     src/evaluate.cpp
     src/metrics.cpp
-    src/json_fields.cpp
     src/metrics_json.cpp
     src/paper_tables.cpp
     src/plan_file.cpp
     src/plan_reference.cpp
     src/report.cpp
     src/report_data.cpp
-    src/run_folder.cpp
     src/statistics.cpp
-    src/summary_file.cpp
     src/tether_shape.cpp
     src/validation.cpp
     ${report_assets}
     ${build_revision}
-  PUBLIC_DEPS marsupial::mission marsupial::catenary marsupial::maps marsupial::planner
-    marsupial::sim Eigen3::Eigen
+  PUBLIC_DEPS marsupial::eval_files marsupial::mission marsupial::catenary marsupial::maps
+    marsupial::planner marsupial::sim Eigen3::Eigen
   PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
 target_include_directories(marsupial_eval PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 add_dependencies(marsupial_eval marsupial_build_revision)

@@ -7,7 +7,10 @@
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
+#include <system_error>
 #include <vector>
+
+#include <unistd.h>
 
 #include "marsupial/mission/input_error.hpp"
 
@@ -86,6 +89,46 @@ Eigen::Vector3d ParseVector3(const std::string& flag, const std::string& text) {
     }
   }
   return p;
+}
+
+int ParseCount(const std::string& flag, const std::string& text) {
+  double value = 0.0;
+  if (!TryParseFinite(text, value) || value < 0.0 || value > 1e9 || value != std::floor(value)) {
+    throw InputError(flag, text, "must be a whole number >= 0");
+  }
+  return static_cast<int>(value);
+}
+
+void CheckOutputFolder(const std::string& flag, const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  const std::string shown = dir.string();
+  if (shown.empty()) throw InputError(flag, "\"\"", "must name a folder");
+  std::error_code ec;
+  // The folder itself when it exists, else its nearest existing ancestor, must be a writable
+  // folder.
+  fs::path existing = fs::absolute(dir, ec).lexically_normal();
+  while (!fs::exists(existing, ec) && existing.has_relative_path()) {
+    existing = existing.parent_path();
+  }
+  if (!fs::is_directory(existing, ec)) {
+    throw InputError(flag,
+                     shown,
+                     existing == fs::absolute(dir, ec).lexically_normal()
+                         ? "is not a folder"
+                         : "cannot be created: " + existing.string() + " is not a folder");
+  }
+  if (access(existing.c_str(), W_OK | X_OK) != 0) {
+    throw InputError(
+        flag,
+        shown,
+        "cannot be written: " + existing.string() + ": " + std::generic_category().message(errno));
+  }
+}
+
+void CreateOutputFolder(const std::string& flag, const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(flag, dir.string(), "cannot be created: " + ec.message());
 }
 
 OutputFormat ParseFormat(const std::string& flag,

@@ -42,6 +42,7 @@ ExitCode RunEvaluate(const EvaluateFlags& flags) {
     if (!paper) throw InputError("--paper", flags.paper, "must be one of " + eval::PaperRowNames());
   }
   const eval::Evaluation e = pipeline::EvaluateRunFolder(flags.folder);
+  for (const std::string& note : e.notes) std::cerr << "marsupial: note: " << note << "\n";
   if (format == OutputFormat::kJson) {
     nlohmann::json out = nlohmann::json::parse(eval::FormatMetricsJson(e.metrics, e.outcome));
     if (paper) {

@@ -56,6 +56,9 @@ ExitCode RunPlan(const PlanFlags& flags) {
   }
   if (!flags.time_limit.empty()) {
     scenario.planner.time_limit_s = ParseFinite("--time-limit", flags.time_limit);
+    if (scenario.planner.time_limit_s <= 0.0) {
+      throw InputError("--time-limit", flags.time_limit, "must be > 0");
+    }
   }
   if (!flags.seed.empty()) {
     const double seed = ParseFinite("--seed", flags.seed);
@@ -65,6 +68,8 @@ ExitCode RunPlan(const PlanFlags& flags) {
     scenario.seed = static_cast<std::uint64_t>(seed);
   }
   scenario.Validate();
+  const std::filesystem::path dir = flags.output;
+  CheckOutputFolder("--output", dir);
 
   const auto t_world = Clock::now();
   const maps::World world = pipeline::LoadWorld(scenario);
@@ -72,8 +77,7 @@ ExitCode RunPlan(const PlanFlags& flags) {
   const planner::PlanResult result =
       planner::Plan(scenario, world, {.should_stop = [] { return StopRequested(); }});
 
-  const std::filesystem::path dir = flags.output;
-  std::filesystem::create_directories(dir);
+  CreateOutputFolder("--output", dir);
   eval::WritePlanFiles(dir, scenario, result, world_build_s);
 
   std::cout << planner::ToString(result.status) << ": " << result.reason << "\n";
@@ -123,14 +127,30 @@ struct CampaignFlags {
 ExitCode RunCampaign(const CampaignFlags& flags) {
   const std::filesystem::path data = flags.data;
   const double time_limit = ParseFinite("--time-limit", flags.time_limit);
+  if (time_limit <= 0.0) throw InputError("--time-limit", flags.time_limit, "must be > 0");
+  const std::vector<std::string> stages = {
+      "stage_1", "stage_2", "stage_3", "stage_4", "stage_5", "stage_6", "stage_7", "teatro_wall"};
+  if (!flags.only.empty()) {
+    std::vector<std::string> names = stages;
+    for (const std::string& name : maps::BuiltinWorldNames()) names.push_back(name);
+    if (std::find(names.begin(), names.end(), flags.only) == names.end()) {
+      std::string list;
+      for (const std::string& name : names) list += (list.empty() ? "" : ", ") + name;
+      throw InputError("--only", flags.only, "must be one of " + list);
+    }
+  }
+  if (!flags.output.empty()) {
+    const std::filesystem::path json = flags.output;
+    CheckOutputFolder("--json", json.has_parent_path() ? json.parent_path() : ".");
+    if (std::filesystem::is_directory(json))
+      throw InputError("--json", flags.output, "is a folder");
+  }
   struct MapQueries {
     std::string name;
     Scenario base;
     std::vector<std::pair<std::string, Scenario>> queries;
   };
   std::vector<MapQueries> maps_to_run;
-  const std::vector<std::string> stages = {
-      "stage_1", "stage_2", "stage_3", "stage_4", "stage_5", "stage_6", "stage_7", "teatro_wall"};
   for (const std::string& stage : stages) {
     if (!flags.only.empty() && flags.only != stage) continue;
     const std::filesystem::path scenarios = data / "scenarios";

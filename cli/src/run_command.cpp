@@ -129,6 +129,7 @@ ExitCode RunAll(const RunFlags& flags) {
   // The plan is timed: auto tracking follows its law.
   ApplySimFlags(flags.sim, true, &scenario.sim);
   scenario.Validate();
+  CheckOutputFolder("--output", flags.output);
 
   const Progress progress;
   const auto t_world = Clock::now();

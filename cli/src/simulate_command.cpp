@@ -37,7 +37,7 @@ struct SimulateFlags {
   SimFlags sim;
   std::string output = "simulation";
   std::string commands;
-  int waypoints = 0;
+  std::string waypoints = "0";
   bool realtime = false;
 };
 
@@ -52,7 +52,7 @@ Box MissionBox(const Mission& mission) {
 
 std::ofstream OpenCsv(const std::filesystem::path& path) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  if (!out) throw InputError(path.string(), 0, "file", "", "cannot be written");
   return out;
 }
 
@@ -61,14 +61,14 @@ ExitCode RunSimulate(const SimulateFlags& flags) {
   if (!flags.config.empty()) scenario = LoadScenario(flags.config);
   if (!flags.map.empty()) scenario.map.path = flags.map;
   if (flags.realtime) scenario.sim.realtime = true;
-  if (flags.waypoints < 0) {
-    throw InputError("--waypoints", std::to_string(flags.waypoints), "must be >= 0");
-  }
+  const int waypoints = ParseCount("--waypoints", flags.waypoints);
   Mission mission = LoadMission(flags.mission);
   ApplySimFlags(flags.sim, mission.HasTimes(), &scenario.sim);
   scenario.Validate();
-  if (flags.waypoints > 0 && flags.waypoints < static_cast<int>(mission.waypoints.size())) {
-    mission.waypoints.resize(static_cast<std::size_t>(flags.waypoints));
+  const std::filesystem::path dir = flags.output;
+  CheckOutputFolder("--output", dir);
+  if (waypoints > 0 && waypoints < static_cast<int>(mission.waypoints.size())) {
+    mission.waypoints.resize(static_cast<std::size_t>(waypoints));
   }
 
   // The field covers the scenario's workspace (with every waypoint in it); without a scenario
@@ -85,18 +85,7 @@ ExitCode RunSimulate(const SimulateFlags& flags) {
   const sim::Model model =
       sim::MakeModel(scenario.robot, scenario.tether, scenario.sim, world ? &*world : nullptr);
 
-  const std::filesystem::path dir = flags.output;
-  std::filesystem::create_directories(dir);
-  SaveScenario(dir / "config.yaml", scenario);
-  SaveMission(dir / "mission.yaml", mission);
-  std::ofstream uav = OpenCsv(dir / "uav.csv");
-  std::ofstream ugv = OpenCsv(dir / "ugv.csv");
-  std::ofstream events = OpenCsv(dir / "events.csv");
-  std::ofstream tether = OpenCsv(dir / "tether.csv");
-  eval::CsvRecorder recorder(uav, ugv, events, tether);
-
-  sim::SimulationOptions options;
-  options.should_stop = [] { return StopRequested(); };
+  // Live commands are opened before the run folder is written, so a bad pipe leaves none.
   std::unique_ptr<sim::FdCommandSource> commands;
   int command_fd = -1;
   if (flags.commands == "-") {
@@ -107,6 +96,18 @@ ExitCode RunSimulate(const SimulateFlags& flags) {
     if (command_fd < 0) throw InputError("--commands", flags.commands, "cannot be opened");
     commands = std::make_unique<sim::FdCommandSource>(command_fd, flags.commands);
   }
+
+  CreateOutputFolder("--output", dir);
+  SaveScenario(dir / "config.yaml", scenario);
+  SaveMission(dir / "mission.yaml", mission);
+  std::ofstream uav = OpenCsv(dir / "uav.csv");
+  std::ofstream ugv = OpenCsv(dir / "ugv.csv");
+  std::ofstream events = OpenCsv(dir / "events.csv");
+  std::ofstream tether = OpenCsv(dir / "tether.csv");
+  eval::CsvRecorder recorder(uav, ugv, events, tether);
+
+  sim::SimulationOptions options;
+  options.should_stop = [] { return StopRequested(); };
   options.commands = commands.get();
   const sim::SimSummary summary = sim::Simulate(model, mission, std::move(options), &recorder);
   if (command_fd >= 0) close(command_fd);

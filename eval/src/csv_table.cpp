@@ -2,9 +2,11 @@
 #include "csv_table.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
 #include "marsupial/mission/input_error.hpp"
 
@@ -26,12 +28,18 @@ std::vector<std::string> SplitCells(const std::string& line) {
 }  // namespace
 
 CsvTable CsvTable::Read(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw InputError(path.string(), 0, "file", path.filename().string(), "must be a regular file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), 0, "file", path.string(), "cannot be read");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  return Parse(buffer.str(), path);
+}
 
+CsvTable CsvTable::Parse(const std::string& text, const std::filesystem::path& path) {
   CsvTable table;
   table.path_ = path;
   std::size_t at = 0;
@@ -51,8 +59,12 @@ CsvTable CsvTable::Read(const std::filesystem::path& path) {
       have_header = true;
       continue;
     }
+    // Every row is written with its line end: a last line without one was cut short.
+    if (!complete) {
+      table.partial_line_ = line_number;
+      break;
+    }
     if (cells.size() != table.header_.size()) {
-      if (!complete) break;  // the last row of a run stopped while writing
       throw InputError(path.string(),
                        line_number,
                        "row",
@@ -89,6 +101,28 @@ double CsvTable::Number(std::size_t row, std::size_t column) const {
     throw InputError(path_.string(), lines_[row], header_[column], text, "must be a number");
   }
   return value;
+}
+
+double CsvTable::Finite(std::size_t row, std::size_t column) const {
+  const double value = Number(row, column);
+  if (!std::isfinite(value)) {
+    throw InputError(
+        path_.string(), lines_[row], header_[column], cells_[row][column], "must be finite");
+  }
+  return value;
+}
+
+int CsvTable::Integer(std::size_t row, std::size_t column, int low, int high) const {
+  const double value = Number(row, column);
+  if (!(value >= low && value <= high && value == std::floor(value))) {
+    throw InputError(
+        path_.string(),
+        lines_[row],
+        header_[column],
+        cells_[row][column],
+        "must be a whole number from " + std::to_string(low) + " to " + std::to_string(high));
+  }
+  return static_cast<int>(value);
 }
 
 std::vector<double> CsvTable::Numbers(const std::string& name) const {

@@ -177,6 +177,7 @@ Evaluation EvaluateRunFolder(const std::filesystem::path& dir, const maps::World
 Evaluation EvaluateRun(const RunFolder& run, const maps::World* world) {
   const std::filesystem::path& dir = run.dir;
   Evaluation e;
+  e.notes = run.notes;
   const double sim_time = run.summary ? run.summary->summary.sim_time_s : NAN;
   e.metrics =
       ComputeMetrics(run.recording, MakeEvaluationSetup(run.config, run.mission), world, sim_time);

@@ -1,6 +1,7 @@
 // JsonFile: typed reads of a run folder's JSON files.
 #include "json_fields.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <limits>
 
@@ -12,6 +13,10 @@ nlohmann::ordered_json BuildJson(const BuildInfo& build) {
 }
 
 JsonFile::JsonFile(const std::filesystem::path& path, const std::string& schema) : path_(path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw InputError(path.string(), 0, "file", path.filename().string(), "must be a regular file");
+  }
   std::ifstream in(path);
   if (!in) throw InputError(path.string(), 0, "file", path.string(), "cannot be read");
   try {
@@ -37,6 +42,18 @@ double JsonFile::Number(const char* key) const {
   if (!value.is_number())
     throw InputError(path_.string(), 0, key, value.dump(), "must be a number");
   return value.get<double>();
+}
+
+long long JsonFile::Count(const char* key, long long high) const {
+  const double value = Number(key);
+  if (!(value >= 0.0 && value <= static_cast<double>(high) && value == std::floor(value))) {
+    throw InputError(path_.string(),
+                     0,
+                     key,
+                     At(key).dump(),
+                     "must be a whole number from 0 to " + std::to_string(high));
+  }
+  return static_cast<long long>(value);
 }
 
 std::string JsonFile::Text(const char* key) const {

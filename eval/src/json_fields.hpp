@@ -22,6 +22,8 @@ class JsonFile {
   JsonFile(const std::filesystem::path& path, const std::string& schema);
 
   double Number(const char* key) const;
+  /// A whole number in [0, high]; throws InputError naming the file and key otherwise.
+  long long Count(const char* key, long long high) const;
   std::string Text(const char* key) const;
   /// The build block; "unknown" fields when the file has none.
   BuildInfo Build() const;

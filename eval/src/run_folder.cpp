@@ -19,8 +19,24 @@ namespace {
 
 using internal::CsvTable;
 
-std::vector<UavSample> ReadUav(const std::filesystem::path& path) {
-  const CsvTable table = CsvTable::Read(path);
+// What a reader needs beyond the file: the mission's size, and where notes go.
+struct ReadContext {
+  int waypoints = 0;  // the tracked waypoint is -1 (none) to waypoints (done)
+  std::vector<std::string>* notes = nullptr;
+};
+
+CsvTable ReadTable(const std::filesystem::path& path, const ReadContext& context) {
+  CsvTable table = CsvTable::Read(path);
+  if (table.partial_line() > 0 && context.notes != nullptr) {
+    context.notes->push_back(path.filename().string() + ": line " +
+                             std::to_string(table.partial_line()) +
+                             " cut short (a stopped run): read up to the last whole row");
+  }
+  return table;
+}
+
+std::vector<UavSample> ReadUav(const std::filesystem::path& path, const ReadContext& context) {
+  const CsvTable table = ReadTable(path, context);
   const std::size_t c[] = {table.Column("t"),
                            table.Column("x"),
                            table.Column("y"),
@@ -35,17 +51,17 @@ std::vector<UavSample> ReadUav(const std::filesystem::path& path) {
   std::vector<UavSample> samples(table.rows());
   for (std::size_t r = 0; r < table.rows(); ++r) {
     UavSample& s = samples[r];
-    s.t = table.Number(r, c[0]);
+    s.t = table.Finite(r, c[0]);
     s.p_WA = {table.Number(r, c[1]), table.Number(r, c[2]), table.Number(r, c[3])};
     s.v_WA = {table.Number(r, c[4]), table.Number(r, c[5]), table.Number(r, c[6])};
     s.p_target = {table.Number(r, c[7]), table.Number(r, c[8]), table.Number(r, c[9])};
-    s.waypoint = static_cast<int>(table.Number(r, c[10]));
+    s.waypoint = table.Integer(r, c[10], -1, context.waypoints);
   }
   return samples;
 }
 
-std::vector<UgvSample> ReadUgv(const std::filesystem::path& path) {
-  const CsvTable table = CsvTable::Read(path);
+std::vector<UgvSample> ReadUgv(const std::filesystem::path& path, const ReadContext& context) {
+  const CsvTable table = ReadTable(path, context);
   const std::size_t c[] = {table.Column("t"),
                            table.Column("x"),
                            table.Column("y"),
@@ -63,12 +79,12 @@ std::vector<UgvSample> ReadUgv(const std::filesystem::path& path) {
   std::vector<UgvSample> samples(table.rows());
   for (std::size_t r = 0; r < table.rows(); ++r) {
     UgvSample& s = samples[r];
-    s.t = table.Number(r, c[0]);
+    s.t = table.Finite(r, c[0]);
     s.p_WG = {table.Number(r, c[1]), table.Number(r, c[2]), table.Number(r, c[3])};
     s.yaw = table.Number(r, c[4]);
     s.v_WG = {table.Number(r, c[5]), table.Number(r, c[6]), 0.0};
     s.p_target = {table.Number(r, c[7]), table.Number(r, c[8]), s.p_WG.z()};
-    s.waypoint = static_cast<int>(table.Number(r, c[9]));
+    s.waypoint = table.Integer(r, c[9], -1, context.waypoints);
     s.tether_length = table.Number(r, c[10]);
     s.length_target = table.Number(r, c[11]);
     s.length_rate = table.Number(r, c[12]);
@@ -77,9 +93,12 @@ std::vector<UgvSample> ReadUgv(const std::filesystem::path& path) {
   return samples;
 }
 
+// Far above any tether: 18.95 m of 0.15 m elements is 127 joints.
+constexpr int kMaxJoints = 1000000;
+
 // One frame per recorded time; a row starting at joint 0 opens a new frame.
-std::vector<TetherFrame> ReadTether(const std::filesystem::path& path) {
-  const CsvTable table = CsvTable::Read(path);
+std::vector<TetherFrame> ReadTether(const std::filesystem::path& path, const ReadContext& context) {
+  const CsvTable table = ReadTable(path, context);
   const std::size_t c[] = {table.Column("t"),
                            table.Column("joint"),
                            table.Column("x"),
@@ -89,9 +108,9 @@ std::vector<TetherFrame> ReadTether(const std::filesystem::path& path) {
                            table.Column("on_drum")};
   std::vector<TetherFrame> frames;
   for (std::size_t r = 0; r < table.rows(); ++r) {
-    const double t = table.Number(r, c[0]);
-    const double joint = table.Number(r, c[1]);
-    if (frames.empty() || joint == 0.0 || frames.back().t != t) {
+    const double t = table.Finite(r, c[0]);
+    const int joint = table.Integer(r, c[1], 0, kMaxJoints);
+    if (frames.empty() || joint == 0 || frames.back().t != t) {
       TetherFrame frame;
       frame.t = t;
       frames.push_back(std::move(frame));
@@ -104,8 +123,8 @@ std::vector<TetherFrame> ReadTether(const std::filesystem::path& path) {
   return frames;
 }
 
-std::vector<Event> ReadEvents(const std::filesystem::path& path) {
-  const CsvTable table = CsvTable::Read(path);
+std::vector<Event> ReadEvents(const std::filesystem::path& path, const ReadContext& context) {
+  const CsvTable table = ReadTable(path, context);
   const std::size_t t = table.Column("t");
   const std::size_t kind = table.Column("event");
   const std::size_t waypoint = table.Column("waypoint");
@@ -117,9 +136,9 @@ std::vector<Event> ReadEvents(const std::filesystem::path& path) {
     if (!event) {
       throw InputError(path.string(), table.Line(r), "event", name, EnumRule<sim::SimEvent>());
     }
-    events[r] = {.t = table.Number(r, t),
+    events[r] = {.t = table.Finite(r, t),
                  .kind = *event,
-                 .waypoint = static_cast<int>(table.Number(r, waypoint)),
+                 .waypoint = table.Integer(r, waypoint, -1, context.waypoints),
                  .detail = table.Text(r, detail)};
   }
   return events;
@@ -161,10 +180,12 @@ RunFolder LoadRunFolder(const std::filesystem::path& dir) {
   run.mission = LoadMission(dir / "mission.yaml");
   if (std::filesystem::exists(dir / "summary.json"))
     run.summary = ReadSummaryFile(dir / "summary.json");
-  run.recording.uav = ReadUav(dir / "uav.csv");
-  run.recording.ugv = ReadUgv(dir / "ugv.csv");
-  run.recording.tether = ReadTether(dir / "tether.csv");
-  run.recording.events = ReadEvents(dir / "events.csv");
+  const ReadContext context{.waypoints = static_cast<int>(run.mission.waypoints.size()),
+                            .notes = &run.notes};
+  run.recording.uav = ReadUav(dir / "uav.csv", context);
+  run.recording.ugv = ReadUgv(dir / "ugv.csv", context);
+  run.recording.tether = ReadTether(dir / "tether.csv", context);
+  run.recording.events = ReadEvents(dir / "events.csv", context);
   AttachOutlets(run.config, run.recording);
   return run;
 }

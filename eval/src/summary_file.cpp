@@ -46,12 +46,13 @@ SummaryFile ReadSummaryFile(const std::filesystem::path& path) {
   s.sim_time_s = j.Number("sim_time");
   s.wall_time_s = j.Number("wall_time");
   s.real_time_factor = j.Number("real_time_factor");
-  s.targets_reached = static_cast<int>(j.Number("targets_reached"));
-  s.targets_missed = static_cast<int>(j.Number("targets_missed"));
-  s.targets_total = static_cast<int>(j.Number("targets_total"));
+  constexpr long long kMaxTargets = 1000000000;
+  s.targets_reached = static_cast<int>(j.Count("targets_reached", kMaxTargets));
+  s.targets_missed = static_cast<int>(j.Count("targets_missed", kMaxTargets));
+  s.targets_total = static_cast<int>(j.Count("targets_total", kMaxTargets));
   s.backend = j.Enum<TetherBackend>("backend");
   s.step_s = j.Number("step");
-  s.steps = static_cast<long long>(j.Number("steps"));
+  s.steps = j.Count("steps", 1LL << 53);
   s.tether_step_min_s = j.Number("tether_step_min");
   file.winch_mode = j.Enum<WinchMode>("winch_mode");
   s.tracking = j.Enum<TrackingMode>("tracking");

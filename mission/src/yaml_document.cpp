@@ -1,17 +1,36 @@
 // Whole-file reads and YAML parsing with InputError messages.
 #include "yaml_document.hpp"
 
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
 #include "marsupial/mission/input_error.hpp"
 
 namespace marsupial::detail {
+namespace {
+
+// Far above any mission or scenario (the 245-waypoint theatre mission is under 1 MiB).
+constexpr std::uintmax_t kMaxTextFileBytes = std::uintmax_t{256} << 20U;
+
+}  // namespace
 
 std::string ReadTextFile(const std::filesystem::path& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(status)) {
     throw InputError(path.string(), 0, "", "", "is a folder, not a file");
+  }
+  // A device or pipe (/dev/zero, a FIFO) would be read without end.
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    throw InputError(path.string(), 0, "", "", "is not a regular file");
+  }
+  if (std::filesystem::exists(status) && std::filesystem::file_size(path, ec) > kMaxTextFileBytes) {
+    throw InputError(path.string(),
+                     0,
+                     "file",
+                     std::to_string(std::filesystem::file_size(path, ec)) + " bytes",
+                     "larger than " + std::to_string(kMaxTextFileBytes >> 20U) + " MiB");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), 0, "", "", "cannot open the file");

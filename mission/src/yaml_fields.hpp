@@ -42,14 +42,17 @@ inline int LineOf(const YAML::Node& node) {
   return mark.line >= 0 ? mark.line + 1 : 0;
 }
 
-/// The text of a node for messages: the scalar, or a compact rendering of a collection.
+/// The text of a node for messages: the scalar, or a compact rendering of a collection, cut
+/// after about 80 characters (aliases can make a small document's rendering exponentially long).
 inline std::string TextOf(const YAML::Node& node) {
+  constexpr std::size_t kLimit = 80;
   if (node.IsScalar()) return node.Scalar();
   if (node.IsNull()) return "null";
   const bool is_map = node.IsMap();
   std::string text = is_map ? "{" : "[";
   const char* separator = "";
   for (const auto& item : node) {
+    if (text.size() > kLimit) return text + ", ...";
     text += separator;
     text += is_map ? TextOf(item.first) + ": " + TextOf(item.second) : TextOf(item);
     separator = ", ";

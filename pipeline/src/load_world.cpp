@@ -6,10 +6,35 @@
 #include <utility>
 
 #include "marsupial/maps/builtin_worlds.hpp"
+#include "marsupial/mission/input_error.hpp"
 
 namespace marsupial::pipeline {
+namespace {
 
-maps::World LoadWorld(const Scenario& scenario) {
+bool HasGroundInside(const maps::Ground& ground, const Box& workspace) {
+  for (const Eigen::Vector3d& p : ground.SurfaceVoxelCentres()) {
+    if (p.x() >= workspace.min.x() && p.x() <= workspace.max.x() && p.y() >= workspace.min.y() &&
+        p.y() <= workspace.max.y()) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// A map on which no UGV can stand inside the workspace is bad input, not a refused query.
+maps::World RequireDrivableGround(const Scenario& scenario, maps::World world) {
+  if (!HasGroundInside(world.ground, scenario.workspace)) {
+    throw InputError(
+        scenario.map.path,
+        0,
+        "ground",
+        std::to_string(world.ground.cell_count()) + " drivable cells, none inside the workspace",
+        "the map needs drivable ground inside the workspace");
+  }
+  return world;
+}
+
+maps::World BuildWorld(const Scenario& scenario) {
   const MapConfig& map = scenario.map;
   maps::WorldOptions options;
   options.map.unknown = map.unknown_space;
@@ -34,6 +59,12 @@ maps::World LoadWorld(const Scenario& scenario) {
                          std::move(traversability),
                          scenario.workspace,
                          options);
+}
+
+}  // namespace
+
+maps::World LoadWorld(const Scenario& scenario) {
+  return RequireDrivableGround(scenario, BuildWorld(scenario));
 }
 
 const maps::World* SimulatedWorld(const Scenario& scenario, const maps::World& world) {

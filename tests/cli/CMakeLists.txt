@@ -47,3 +47,9 @@ marsupial_test(cli_world_consistency_test
   DEPS marsupial::maps marsupial::mission nlohmann_json::nlohmann_json
   LABEL unit)
 add_dependencies(cli_world_consistency_test marsupial)
+
+marsupial_test(cli_bad_input_test
+  SOURCES bad_input_test.cpp
+  DEPS marsupial::maps marsupial::mission
+  LABEL unit)
+add_dependencies(cli_bad_input_test marsupial)

@@ -24,6 +24,16 @@ TEST(YamlDocument, FolderIsNotAFile) {
   EXPECT_THROW(ReadTextFile("/nonexistent/file.yaml"), InputError);
 }
 
+// A device reads without end: it must be refused before reading, not read until memory runs out.
+TEST(YamlDocument, DeviceIsNotARegularFile) {
+  try {
+    ReadTextFile("/dev/zero");
+    FAIL() << "expected InputError";
+  } catch (const InputError& error) {
+    EXPECT_STREQ(error.what(), "/dev/zero: is not a regular file");
+  }
+}
+
 TEST(YamlDocument, RelativePathsResolveAgainstTheFolder) {
   EXPECT_EQ(ResolvePath("/data/scenarios", "../maps/a.bt"), "/data/maps/a.bt");
   EXPECT_EQ(ResolvePath("/data/scenarios", "/abs/./b.bt"), "/abs/b.bt");

@@ -1,6 +1,7 @@
 // What every subcommand shares: exit codes, the stop signal and flag parsing.
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -38,6 +39,17 @@ ExitCode StopExitCode();
 double ParseFinite(const std::string& flag, const std::string& text);
 /// Parses "X,Y,Z" given to `flag`; throws InputError naming the flag.
 Eigen::Vector3d ParseVector3(const std::string& flag, const std::string& text);
+/// Parses a whole number >= 0 given to `flag`; throws InputError naming the flag.
+int ParseCount(const std::string& flag, const std::string& text);
+
+/// Checks, before any work, that the output folder `dir` given to `flag` is a folder or can be
+/// created as one and that it can be written to; creates nothing. Throws InputError naming the
+/// flag otherwise.
+void CheckOutputFolder(const std::string& flag, const std::filesystem::path& dir);
+/// Creates the output folder `dir` (checked by CheckOutputFolder); throws InputError naming the
+/// flag when it cannot be created.
+void CreateOutputFolder(const std::string& flag, const std::filesystem::path& dir);
+
 /// Parses text|json|csv given to `flag`; `allowed` lists the accepted names.
 OutputFormat ParseFormat(const std::string& flag,
                          const std::string& text,

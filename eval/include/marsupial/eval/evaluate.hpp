@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "marsupial/eval/metrics.hpp"
 #include "marsupial/eval/metrics_json.hpp"
@@ -34,6 +35,7 @@ std::string BuildReportData(const RunFolder& run,
 struct Evaluation {
   Metrics metrics;
   RunOutcome outcome;
+  std::vector<std::string> notes;  ///< The run folder's notes (RunFolder::notes).
 };
 
 /// Computes every metric of a read run folder on `world` (the world its config.yaml names, as

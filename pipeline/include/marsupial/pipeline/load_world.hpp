@@ -10,7 +10,7 @@ namespace marsupial::pipeline {
 /// without obstacles when map.path is empty), its explicit map.obstacles and map.traversability
 /// maps where given (else the companions beside the map, else derived), unknown space as
 /// map.unknown_space says, and the distance field over scenario.workspace. Throws InputError for
-/// a bad file or option.
+/// a bad file or option, and for a map without drivable ground inside the workspace.
 maps::World LoadWorld(const Scenario& scenario);
 
 /// What the simulator and the evaluator see of `world`: null for a scenario without a map (they
