@@ -7,6 +7,7 @@
 #include <deque>
 #include <limits>
 #include <string>
+#include <unordered_map>
 
 #include "marsupial/mission/input_error.hpp"
 
@@ -123,11 +124,26 @@ Ground Ground::Derive(const OccupancyMap& map, const GroundOptions& options) {
   }
   const int nx = x1 - x0 + 1;
   const int ny = y1 - y0 + 1;
-  std::vector<std::int32_t> at(static_cast<std::size_t>(nx) * ny, -1);
+  // The candidate of each column: a dense grid over their bounds, or a hash map where the
+  // columns are sparse in it (two voxels at opposite corners of an octree span 2^32 columns).
+  const auto grid_size = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+  const bool dense = grid_size <= 16 * candidates.size() + 4096;
+  std::vector<std::int32_t> grid(dense ? grid_size : 0, -1);
+  std::unordered_map<std::size_t, std::int32_t> sparse;
   for (std::size_t c = 0; c < candidates.size(); ++c) {
-    at[static_cast<std::size_t>(candidates[c].iy - y0) * nx + (candidates[c].ix - x0)] =
-        static_cast<std::int32_t>(c);
+    const std::size_t key =
+        static_cast<std::size_t>(candidates[c].iy - y0) * nx + (candidates[c].ix - x0);
+    if (dense) {
+      grid[key] = static_cast<std::int32_t>(c);
+    } else {
+      sparse[key] = static_cast<std::int32_t>(c);
+    }
   }
+  const auto at = [&](std::size_t key) -> std::int32_t {
+    if (dense) return grid[key];
+    const auto found = sparse.find(key);
+    return found == sparse.end() ? -1 : found->second;
+  };
   std::vector<std::int32_t> label(candidates.size(), -1);
   std::vector<std::size_t> sizes;
   const double step = options.max_step + 1e-6;
@@ -146,7 +162,7 @@ Ground Ground::Derive(const OccupancyMap& map, const GroundOptions& options) {
           const int x = candidates[c].ix - x0 + dx;
           const int y = candidates[c].iy - y0 + dy;
           if (x < 0 || y < 0 || x >= nx || y >= ny) continue;
-          const std::int32_t other = at[static_cast<std::size_t>(y) * nx + x];
+          const std::int32_t other = at(static_cast<std::size_t>(y) * nx + x);
           if (other < 0 || label[other] >= 0) continue;
           if (std::abs(candidates[other].height - candidates[c].height) > step) continue;
           label[other] = id;
@@ -207,6 +223,9 @@ void Ground::Index() {
   }
   nx_ = ix1 - ix0_ + 1;
   ny_ = iy1 - iy0_ + 1;
+  // Columns sparse in their bounds are found by binary search in the sorted cells instead.
+  const auto grid_size = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
+  if (grid_size > 16 * cells_.size() + 4096) return;
   column_first_.assign(static_cast<std::size_t>(nx_) * ny_, -1);
   column_count_.assign(static_cast<std::size_t>(nx_) * ny_, 0);
   for (std::size_t i = 0; i < cells_.size(); ++i) {
@@ -223,6 +242,18 @@ const Ground::Cell* Ground::FindColumn(double x, double y, std::size_t* count) c
   const double fx = std::floor(x / resolution_) + detail::kKeyOffset - ix0_;
   const double fy = std::floor(y / resolution_) + detail::kKeyOffset - iy0_;
   if (fx < 0.0 || fy < 0.0 || fx >= nx_ || fy >= ny_) return nullptr;
+  if (column_first_.empty()) {
+    const std::int32_t ix = ix0_ + static_cast<std::int32_t>(fx);
+    const std::int32_t iy = iy0_ + static_cast<std::int32_t>(fy);
+    const auto first = std::lower_bound(
+        cells_.begin(), cells_.end(), std::pair{iy, ix}, [](const Cell& c, auto k) {
+          return c.iy != k.first ? c.iy < k.first : c.ix < k.second;
+        });
+    auto last = first;
+    while (last != cells_.end() && last->iy == iy && last->ix == ix) ++last;
+    *count = static_cast<std::size_t>(last - first);
+    return *count == 0 ? nullptr : &*first;
+  }
   const std::size_t column = static_cast<std::size_t>(fy) * nx_ + static_cast<std::size_t>(fx);
   if (column_first_[column] < 0) return nullptr;
   *count = column_count_[column];

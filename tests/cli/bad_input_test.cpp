@@ -149,6 +149,22 @@ class BadInputs final : public ::testing::Environment {
               Replace(s,
                       "start: {ugv_position: [-2.5, 0], ugv_yaw: 0}",
                       "start: {file: " + starts.string() + ", key: no_such_start}"));
+    // plan-campaign's data folder: the reference query files of stage_1, one broken at a time.
+    for (const std::string name : {"campaign_ws", "campaign_starts"}) {
+      fs::create_directories(in / name / "scenarios");
+      for (const char* kind : {"workspace", "starts", "goals"}) {
+        const std::string file = std::string("stage_1_") + kind + ".yaml";
+        if (fs::exists(kData / "scenarios" / file)) {
+          fs::copy_file(kData / "scenarios" / file, in / name / "scenarios" / file);
+        }
+      }
+    }
+    if (fs::exists(kData / "scenarios")) {
+      const fs::path ws = in / "campaign_ws" / "scenarios" / "stage_1_workspace.yaml";
+      WriteText(ws, Replace(ReadText(ws), "ws_x_max: 5", "ws_x_max: five"));
+      const fs::path st = in / "campaign_starts" / "scenarios" / "stage_1_starts.yaml";
+      WriteText(st, Replace(ReadText(st), "initial_pos_ugv_x:", "initial_pos_ugv_q:"));
+    }
     WriteText(
         in / "s_fifo_reference.yaml",
         Replace(
@@ -390,6 +406,20 @@ const std::vector<Case> kCases = {
      "plan s_no_ground.yaml -o {out}",
      R"(.*wall\.bt: ground = \d+ drivable cells, none inside the workspace: .*)"},
     {"scenario_start_not_drivable", "plan s_start_off.yaml -o {out}/plan", "start_not_drivable", 1},
+    // The reference query files plan-campaign reads.
+    {"campaign_wrong_type",
+     "plan-campaign campaign_ws --only stage_1",
+     R"(campaign_ws/scenarios/stage_1_workspace\.yaml:\d+: ws_x_max = five: must be a number)",
+     2,
+     true},
+    {"campaign_unknown_key",
+     "plan-campaign campaign_starts --only stage_1",
+     R"(campaign_starts/scenarios/stage_1_starts\.yaml:\d+: test_1\.initial_pos_ugv_q: unknown key .*)",
+     2,
+     true},
+    {"campaign_missing_file",
+     "plan-campaign {in} --only stage_1",
+     R"(.*/inputs/scenarios/stage_1_workspace\.yaml: cannot open the file)"},
     // Octree files (map, simulate --map, verify --map).
     {"octree_truncated",
      "map info truncated.bt",

@@ -99,6 +99,23 @@ TEST(Ground, WithoutGroundRemovesGroundNoiseBesideTheSurface) {
   EXPECT_TRUE(kept_noise.IsOccupied({0.05, 0.05, -0.05}));
 }
 
+// Two voxels at opposite corners of a wide octree span about 6e4 x 6e4 columns: the ground must
+// be found without a grid over all of them (which would take gigabytes).
+TEST(Ground, VoxelsFarApartNeedNoGridBetweenThem) {
+  const Eigen::Vector3d low(-3000.05, -3000.05, -0.05);
+  const Eigen::Vector3d high(2999.95, 2999.95, 0.95);
+  const OccupancyMap map = OccupancyMap::FromVoxels(0.1, {low, high});
+  const Ground derived = Ground::Derive(map);
+  ASSERT_EQ(derived.cell_count(), 1u);  // two regions of one cell: the first is kept
+  const Ground traversable = Ground::FromTraversabilityMap(map);
+  ASSERT_EQ(traversable.cell_count(), 2u);
+  EXPECT_NEAR(traversable.HeightAt(low.x(), low.y()).value(), 0.0, 1e-6);
+  EXPECT_NEAR(traversable.HeightAt(high.x(), high.y()).value(), 1.0, 1e-6);
+  EXPECT_FALSE(traversable.HeightAt(0.0, 0.0).has_value());
+  EXPECT_FALSE(traversable.HeightAt(low.x() + 0.1, low.y()).has_value());
+  EXPECT_TRUE(derived.IsDrivable(low.x(), low.y()) != derived.IsDrivable(high.x(), high.y()));
+}
+
 TEST(Ground, OptionsValidate) {
   EXPECT_NO_THROW(GroundOptions{}.Validate());
   EXPECT_THROW((GroundOptions{.ugv_height = 0}.Validate()), InputError);
