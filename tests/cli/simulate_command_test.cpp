@@ -204,7 +204,8 @@ TEST(SimulateCommand, FliesOnlyTheFirstWaypointsWhenAsked) {
   const ProcessResult bad = RunMarsupial(
       "simulate " + mission.string() + " --waypoints -2 -o " + (dir / "bad").string(), true);
   EXPECT_EQ(bad.status, 2) << bad.out;
-  EXPECT_NE(bad.out.find("--waypoints = -2: must be >= 0"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("--waypoints = -2: must be a whole number >= 0"), std::string::npos)
+      << bad.out;
   EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
 }
 
