@@ -1,7 +1,6 @@
-// A scenario's explicit map.obstacles reach every command: plan, verify and evaluate see the
-// pillar the obstacles file holds, and the simulator flies into it (the map file holds the floor
-// and the pillar, as the data's maps hold their obstacles); the same query on the bare floor
-// without an obstacles file sees none.
+// A scenario's explicit map.obstacles reach every command: the map file holds only the floor and
+// the obstacles file a pillar; plan, verify and evaluate see the pillar and the simulator's UAV
+// is held out of it; the same query on the bare floor without an obstacles file sees none.
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -21,8 +20,8 @@ namespace {
 
 constexpr double kVoxel = 0.1;
 
-// A floor over [-5, 5]^2 (voxels under z = 0); the floor with a pillar 0.6 m square at (1.5, 0)
-// up to 3 m; and the pillar alone, as the obstacles file.
+// A floor over [-5, 5]^2 (voxels under z = 0), and a pillar 0.6 m square at (1.5, 0) up to 3 m
+// as the obstacles file.
 void WriteMaps(const std::filesystem::path& dir) {
   std::vector<Eigen::Vector3d> floor;
   for (double x = -4.95; x < 5.0; x += kVoxel)
@@ -33,9 +32,6 @@ void WriteMaps(const std::filesystem::path& dir) {
       for (double z = 0.05; z < 3.0; z += kVoxel) pillar.emplace_back(x, y, z);
   maps::OccupancyMap::FromVoxels(kVoxel, floor).Save(dir / "floor.bt");
   maps::OccupancyMap::FromVoxels(kVoxel, pillar).Save(dir / "pillar.bt");
-  std::vector<Eigen::Vector3d> both = floor;
-  both.insert(both.end(), pillar.begin(), pillar.end());
-  maps::OccupancyMap::FromVoxels(kVoxel, both).Save(dir / "floor_pillar.bt");
 }
 
 std::filesystem::path WriteScenario(const std::filesystem::path& dir,
@@ -44,7 +40,7 @@ std::filesystem::path WriteScenario(const std::filesystem::path& dir,
                                     const std::string& goal) {
   const std::filesystem::path path = dir / name;
   std::ofstream out(path);
-  out << (with_pillar ? "map:\n  path: floor_pillar.bt\n  obstacles: pillar.bt\n"
+  out << (with_pillar ? "map:\n  path: floor.bt\n  obstacles: pillar.bt\n"
                       : "map:\n  path: floor.bt\n");
   out << "workspace:\n  min: [-4, -4, 0]\n  max: [4, 4, 4]\n"
          "start:\n  ugv_position: [-2, 0]\n"
