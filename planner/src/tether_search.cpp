@@ -18,7 +18,7 @@ TetherSearchResult FindShortestTether(const std::function<double(double length)>
     return margin(length);
   };
   double low = min_length;
-  double low_margin = evaluate(low);
+  const double low_margin = evaluate(low);
   if (low_margin >= 0.0) {
     result.found = true;
     result.length = low;
@@ -29,13 +29,11 @@ TetherSearchResult FindShortestTether(const std::function<double(double length)>
   double step = options.first_step;
   double high = low;
   double high_margin = low_margin;
-  while (true) {
+  while (!(high_margin >= 0.0)) {
+    low = high;
     if (low >= max_length) return result;
     high = std::min(low + step, max_length);
     high_margin = evaluate(high);
-    if (high_margin >= 0.0) break;
-    low = high;
-    low_margin = high_margin;
     step = std::min(step * options.step_growth, options.max_step);
   }
   // Bisect the bracket (low infeasible, high feasible).

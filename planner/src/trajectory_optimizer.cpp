@@ -142,6 +142,7 @@ Trajectory ShortcutTrajectory(const Trajectory& input,
   const std::size_t n = points.size();
   if (n < 3) return out;
   std::vector<StateCheck> states;
+  states.reserve(n);
   for (const TrajectoryPoint& p : points) states.push_back(AsState(p, checker));
   std::mt19937 rng(options.seed);
   const int attempts =
@@ -252,7 +253,7 @@ OptimizerOutcome Solve(const Trajectory& input,
   const double uav_stiffness = kNominalSpacing / std::max(uav_spacing, 0.01);
 
   ceres::Problem problem;
-  const auto add = [&](ceres::CostFunction* cost, std::vector<double*> blocks_of) {
+  const auto add = [&](ceres::CostFunction* cost, const std::vector<double*>& blocks_of) {
     problem.AddResidualBlock(cost, nullptr, blocks_of);
   };
   const auto extra_at = [&](std::size_t i) { return extra.empty() ? 0.0 : extra[i]; };

@@ -234,6 +234,9 @@ constexpr int kDinv = 40;    // Inverse pivot, symmetric.
 constexpr int kU = 52;       // Eliminated right-hand side times the inverse pivot.
 constexpr int kPairStride = 58;
 
+// Where pair p starts in the band.
+std::ptrdiff_t PairOffset(int p) { return static_cast<std::ptrdiff_t>(p) * kPairStride; }
+
 Lane2 Load2(const double* p) {
   Lane2 v;
   std::memcpy(&v, p, sizeof v);
@@ -322,6 +325,10 @@ void StoreVec1(double* p, int lane, const Vec3T<double>& v) {
   p[4 + lane] = v.z;
 }
 
+// Rows of the unknowns in rhs_ and sol_: joint impulse P_j at 2j, angular velocity w_i at 2i + 1.
+std::size_t ImpulseRow(int j) { return 2 * static_cast<std::size_t>(j); }
+std::size_t SpinRow(int i) { return ImpulseRow(i) + 1; }
+
 Vec3T<double> LoadVec(const Vector3d& a) { return {a.x(), a.y(), a.z()}; }
 Vec3T<Lane2> LoadVec(const Vector3d& a, const Vector3d& b) {
   return {Lane2{a.x(), b.x()}, Lane2{a.y(), b.y()}, Lane2{a.z(), b.z()}};
@@ -373,10 +380,10 @@ void ExactChain::Factor(double h) {
   // The sweeps' state is the factor stored for the pairs before (zero before the first).
   static constexpr std::array<double, kPairStride> kNone{};
   auto before = [&](int p) -> const double* {
-    return p >= 0 ? base + static_cast<std::ptrdiff_t>(p) * kPairStride : kNone.data();
+    return p >= 0 ? base + PairOffset(p) : kNone.data();
   };
   for (int p = 0; p + 1 < n; ++p) {
-    double* row = base + static_cast<std::ptrdiff_t>(p) * kPairStride;
+    double* row = base + PairOffset(p);
     const double* prev = before(p - 1);
     const double* prev2 = before(p - 2);
     const Lane2 b = Load2(row + kBOuter);
@@ -404,8 +411,8 @@ void ExactChain::Factor(double h) {
   Sweep<double> from_a = state(n - 2, 0);
   const Sweep<double> from_b = state(n - 2, 1);
   // Rows N - 1 and N + 1 are the lanes of pair N - 1, row N the first lane of pair N.
-  double* const near = base + (n - 1) * kPairStride;
-  double* const mid = base + n * kPairStride;
+  double* const near = base + PairOffset(n - 1);
+  double* const mid = base + PairOffset(n);
   auto eliminate = [&](double* row,
                        int lane,
                        const Sym3T<double>& d,
@@ -459,7 +466,7 @@ void ExactChain::Solve() {
   const Lane2 zero = {0.0, 0.0};
   Forward<Lane2> pair = {{zero, zero, zero}, {zero, zero, zero}, {zero, zero, zero}};
   for (int p = 0; p + 1 < n; ++p) {
-    double* row = base + p * kPairStride;
+    double* row = base + PairOffset(p);
     Substitute(LoadSym2(row + kDinv),
                LoadMat2(row + kF),
                Load2(row + kBOuter),
@@ -469,8 +476,8 @@ void ExactChain::Solve() {
   }
   Forward<double> from_a = LaneOf(pair, 0);
   const Forward<double> from_b = LaneOf(pair, 1);
-  double* const near = base + (n - 1) * kPairStride;
-  double* const mid = base + n * kPairStride;
+  double* const near = base + PairOffset(n - 1);
+  double* const mid = base + PairOffset(n);
   auto substitute = [&](double* row, int lane, const Vector3d& r) {
     Substitute(LoadSym1(row + kDinv, lane),
                LoadMat1(row + kF, lane),
@@ -500,8 +507,8 @@ void ExactChain::BackSubstitute() {
   const int n = size();
   const int last = 2 * n;
   const double* const base = band_.data();
-  const double* const near = base + (n - 1) * kPairStride;
-  const double* const mid = base + n * kPairStride;
+  const double* const near = base + PairOffset(n - 1);
+  const double* const mid = base + PairOffset(n);
   const Vec3T<double> x1 = LoadVec1(near + kU, 1);
   const Vec3T<double> q = MulTransposed(LoadMat1(near + kF, 1), x1);
   const Vec3T<double> u0 = LoadVec1(mid + kU, 0);
@@ -518,8 +525,8 @@ void ExactChain::BackSubstitute() {
   Vec3T<Lane2> x_near = {Lane2{xa.x, x1.x}, Lane2{xa.y, x1.y}, Lane2{xa.z, x1.z}};
   Vec3T<Lane2> x_far = {Lane2{x0.x, x0.x}, Lane2{x0.y, x0.y}, Lane2{x0.z, x0.z}};
   for (int p = n - 2; p >= 0; --p) {
-    const double* row = base + p * kPairStride;
-    const double* inner = row + kPairStride;
+    const double* row = base + PairOffset(p);
+    const double* inner = base + PairOffset(p + 1);
     // The second lane's factor towards row N + 1 is the middle's.
     const Mat3T<Lane2> f = p == n - 2 ? Mat3T<Lane2>{Lane2{inner[kF], middle_[0]},
                                                      Lane2{inner[kF + 2], middle_[1]},
@@ -564,8 +571,9 @@ void ExactChain::SolveContacts(double h, double friction) {
   };
   auto point_velocity = [&](const ChainContact& contact, int i) -> Vector3d {
     const Vector3d v_center =
-        free_v_[i] + minv_[i] * (sol_[2 * i] - sol_[2 * i + 2] + element_impulse_[i]);
-    return v_center + sol_[2 * i + 1].cross(arm_of(contact, i));
+        free_v_[i] +
+        minv_[i] * (sol_[ImpulseRow(i)] - sol_[ImpulseRow(i + 1)] + element_impulse_[i]);
+    return v_center + sol_[SpinRow(i)].cross(arm_of(contact, i));
   };
   // Per contact, constant over the iterations: the arm from the element's centre, the free
   // mobility of the element at the point times its number of contacts (an upper bound on the
@@ -591,8 +599,9 @@ void ExactChain::SolveContacts(double h, double friction) {
       const int i = n - 1 - contact.element_from_b;
       if (i < 0 || i >= n) continue;
       const Vector3d v_center =
-          free_v_[i] + minv_[i] * (sol_[2 * i] - sol_[2 * i + 2] + element_impulse_[i]);
-      const Vector3d u = v_center + sol_[2 * i + 1].cross(contact_arm_[c]);
+          free_v_[i] +
+          minv_[i] * (sol_[ImpulseRow(i)] - sol_[ImpulseRow(i + 1)] + element_impulse_[i]);
+      const Vector3d u = v_center + sol_[SpinRow(i)].cross(contact_arm_[c]);
       const double mobility = contact_mobility_[c];
       const Vector3d& normal = contact.n_W;
       const double target = contact_target_[c];
@@ -617,9 +626,9 @@ void ExactChain::SolveContacts(double h, double friction) {
       if (i < 0 || i >= n) continue;
       const Vector3d dv = minv_[i] * contact_impulse_[c];
       element_impulse_[i] += contact_impulse_[c];
-      rhs_[2 * i] += dv;
-      rhs_[2 * i + 2] -= dv;
-      rhs_[2 * i + 1] += contact_arm_[c].cross(contact_impulse_[c]);
+      rhs_[ImpulseRow(i)] += dv;
+      rhs_[ImpulseRow(i + 1)] -= dv;
+      rhs_[SpinRow(i)] += contact_arm_[c].cross(contact_impulse_[c]);
     }
     Solve();
     BackSubstitute();
@@ -896,7 +905,7 @@ void ExactChain::BuildSystem(double h, double payout_rate) {
   auto place = [&](int r, int* lane, bool* left) {
     *lane = r > n ? 1 : 0;
     *left = r <= n + 1;
-    return base + static_cast<std::ptrdiff_t>(std::min(r, last - r)) * kPairStride;
+    return base + PairOffset(std::min(r, last - r));
   };
   const bool projected = params_.stabilisation == JointStabilisation::kProjection;
   // Projection closes inner gaps; the end gaps (anchors moved by their bodies) and, under
@@ -940,8 +949,8 @@ void ExactChain::BuildSystem(double h, double payout_rate) {
       }
       const Vector3d v_after = j < n ? free_v_[j] : Vector3d(end_b_.v + h * end_b_.a);
       const Vector3d v_before = j > 0 ? free_v_[j - 1] : Vector3d(end_a_.v + h * end_a_.a);
-      rhs_[2 * j] = v_after - v_before + erp_per_step * gap_[j];
-      if (j <= 1) rhs_[2 * j] -= rheonomic;  // Element 0 grows about its centre.
+      rhs_[ImpulseRow(j)] = v_after - v_before + erp_per_step * gap_[j];
+      if (j <= 1) rhs_[ImpulseRow(j)] -= rheonomic;  // Element 0 grows about its centre.
       s_before = s_after;
     }
     if (j == n) break;
@@ -976,7 +985,7 @@ void ExactChain::BuildSystem(double h, double payout_rate) {
     const double b_right = i + 1 < n ? -damping_step : 0.0;
     row[kBOuter + lane] = left ? b_left : b_right;
     row[kBInner + lane] = left ? b_right : b_left;
-    rhs_[2 * i + 1] =
+    rhs_[SpinRow(i)] =
         inertia_t_[i] * w_[i] + (axial * a.dot(w_[i])) * a + h * (tau_after - tau_before);
     tau_before = tau_after;
   }
@@ -993,14 +1002,15 @@ void ExactChain::SubStep(double h, double payout_rate, double friction) {
 
   // New velocities, then positions, axes and joint gaps.
   end_a_.v += h * end_a_.a - end_a_.mobility * sol_[0];
-  end_b_.v += h * end_b_.a + end_b_.mobility * sol_[2 * n];
+  end_b_.v += h * end_b_.a + end_b_.mobility * sol_[ImpulseRow(n)];
   end_a_.p += h * end_a_.v;
   end_b_.p += h * end_b_.v;
   double gap_max = 0.0;
   Vector3d p_before = end_a_.p;
   for (int i = 0; i < n; ++i) {
-    v_[i] = free_v_[i] + minv_[i] * (sol_[2 * i] - sol_[2 * i + 2] + element_impulse_[i]);
-    w_[i] = sol_[2 * i + 1];
+    v_[i] = free_v_[i] +
+            minv_[i] * (sol_[ImpulseRow(i)] - sol_[ImpulseRow(i + 1)] + element_impulse_[i]);
+    w_[i] = sol_[SpinRow(i)];
     c_[i] += h * v_[i];
     Rotate(h * w_[i], q_[i]);
     a_axis_[i] = AxisOf(q_[i]);
@@ -1014,7 +1024,7 @@ void ExactChain::SubStep(double h, double payout_rate, double friction) {
   gaps_current_ = true;
   const double inv_h = 1.0 / h;
   for (int j = 0; j <= n; ++j) {
-    force_[j] = inv_h * sol_[2 * j];
+    force_[j] = inv_h * sol_[ImpulseRow(j)];
   }
 
   // Pay out or reel in at end A.

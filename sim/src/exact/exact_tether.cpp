@@ -319,7 +319,7 @@ void FindChainContacts(const ExactChain& chain,
   caches->resize(n);
   for (int from_b = 0; from_b < n; ++from_b) {
     const int i = n - 1 - from_b;
-    const Eigen::Vector3d c = chain.center(i);
+    const Eigen::Vector3d& c = chain.center(i);
     const Eigen::Vector3d u = chain.axis(i);
     const double half = 0.5 * chain.element_length(i);
     const Eigen::Vector3d a = c - half * u;
