@@ -122,6 +122,7 @@ SimEvent FinishEvent(SimStatus s) {
 
 }  // namespace
 
+// NOLINTNEXTLINE(clang-analyzer-optin.performance.Padding): members in build order; one per run.
 struct Simulation::Impl {
   Impl(const Model& m, const Mission& mission, SimulationOptions opts);
   ~Impl();
@@ -521,7 +522,7 @@ Eigen::Vector2d Simulation::Impl::HeldOutOfObstacles(const Eigen::Vector2d& v, d
     return UgvBodyClearance(Eigen::Vector3d(p.x(), p.y(), ugv.p_WG.z()), ugv.yaw);
   };
   bool touching = false;
-  const Eigen::Vector2d out = WithoutInwardVelocity(
+  Eigen::Vector2d out = WithoutInwardVelocity(
       clearance, ugv.p_WG.head<2>(), v, kUgvContact, kUgvGradientStep, &touching);
   ugv_clearance = clearance(ugv.p_WG.head<2>());
   ugv_travel = 0.0;
