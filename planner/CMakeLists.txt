@@ -9,7 +9,9 @@ marsupial_module(planner
     src/field_bounds.cpp
     src/law_timing.cpp
     src/plan.cpp
+    src/robust_tether.cpp
     src/sampling_search.cpp
+    src/tether_load.cpp
     src/tether_search.cpp
     src/trajectory_optimizer.cpp
     src/verify.cpp

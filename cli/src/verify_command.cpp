@@ -31,6 +31,7 @@ struct VerifyFlags {
   std::string ugv_clearance;
   std::string tether_clearance;
   bool no_ugv = false;
+  bool nominal = false;
 };
 
 double ParseClearance(const std::string& flag, const std::string& text) {
@@ -73,6 +74,7 @@ ExitCode RunVerify(const VerifyFlags& flags) {
     options.tether_clearance = ParseClearance("--tether-clearance", flags.tether_clearance);
   }
   if (flags.no_ugv) options.check_ugv = false;
+  if (flags.nominal) options.robust.reset();
 
   const maps::World world = pipeline::LoadWorld(scenario);
   const planner::VerifyReport report =
@@ -84,8 +86,8 @@ ExitCode RunVerify(const VerifyFlags& flags) {
   };
   std::cout << fmt::format(
       "{} waypoints, {} states checked; minimum clearance UAV {} m (required {:.2f}), UGV {} m "
-      "(required {:.2f}), tether {} m (required {:.2f}); smallest length minus straight distance "
-      "{:.3f} m\n",
+      "(required {:.2f}), tether {} m (required {:.2f}){}; smallest length minus straight distance "
+      "{:.3f} m{}\n",
       mission.waypoints.size(),
       report.states_checked,
       shown(report.minimum.uav),
@@ -94,7 +96,12 @@ ExitCode RunVerify(const VerifyFlags& flags) {
       options.ugv_clearance,
       shown(report.minimum.tether),
       options.tether_clearance,
-      report.min_length_excess);
+      options.robust ? fmt::format(" over the tracking tolerances (UAV {:.3f} m, length {:.3f} m)",
+                                   options.robust->uav,
+                                   options.robust->length)
+                     : "",
+      report.min_length_excess,
+      options.robust ? " (length less its tolerance, distance plus the UAV's)" : "");
   for (const planner::Violation& v : report.violations) {
     std::cout << "violation " << planner::ToString(v.kind) << ": " << v.reason << "\n";
   }
@@ -118,6 +125,9 @@ void AddVerifyCommand(CLI::App& app, CommandStatus& status) {
   cmd->add_option("--uav-clearance", flags->uav_clearance, "required UAV clearance [m]");
   cmd->add_option("--ugv-clearance", flags->ugv_clearance, "required UGV body clearance [m]");
   cmd->add_option("--tether-clearance", flags->tether_clearance, "required tether clearance [m]");
+  cmd->add_flag("--nominal",
+                flags->nominal,
+                "check the planned states only, not over the scenario's tracking tolerances");
   cmd->add_flag("--no-ugv", flags->no_ugv, "do not check the UGV body");
   cmd->callback([flags, &status] { status.code = RunVerify(*flags); });
 }

@@ -38,6 +38,7 @@ nlohmann::json FiguresJson(const planner::PathFigures& f) {
           {"min_clearance_uav_m", f.clearance.uav},
           {"min_clearance_ugv_m", f.clearance.ugv},
           {"min_clearance_tether_m", f.clearance.tether},
+          {"min_slack_ratio", f.min_slack_ratio},
           {"violations", f.violations}};
 }
 
@@ -64,6 +65,13 @@ std::string FormatPlanJson(const Scenario& scenario,
       {"optimized", r.optimized},
       {"optimized_kept", r.optimized_kept},
       {"optimization_note", r.optimization_note},
+      {"robust_lengths", scenario.planner.robust_lengths},
+      {"uav_tracking_tolerance_m",
+       scenario.planner.robust_lengths ? scenario.planner.uav_tracking_tolerance : 0.0},
+      {"length_tracking_tolerance_m",
+       scenario.planner.robust_lengths ? scenario.planner.length_tracking_tolerance : 0.0},
+      {"max_tension_n",
+       scenario.tether.max_tension ? nlohmann::json(*scenario.tether.max_tension) : nullptr},
   };
   if (solved || r.status == planner::PlanStatus::kVerificationFailed) {
     j["before_optimization"] = FiguresJson(r.before);
@@ -75,6 +83,15 @@ std::string FormatPlanJson(const Scenario& scenario,
     j["min_clearance_uav_m"] = out.clearance.uav;
     j["min_clearance_ugv_m"] = out.clearance.ugv;
     j["min_clearance_tether_m"] = out.clearance.tether;
+    j["min_slack_ratio"] = out.min_slack_ratio;
+    nlohmann::json per_waypoint = nlohmann::json::array();
+    for (const planner::PlannedWaypoint& w : r.waypoints) {
+      per_waypoint.push_back({{"time_s", w.time_s},
+                              {"tether_length_m", w.tether_length},
+                              {"predicted_tension_uav_n", w.predicted_tension_uav_n},
+                              {"predicted_tension_outlet_n", w.predicted_tension_outlet_n}});
+    }
+    j["per_waypoint"] = per_waypoint;
   }
   j["build"] = internal::BuildJson(build);
   return j.dump(2) + "\n";

@@ -25,6 +25,8 @@ void PlannerConfig::Validate() const {
   }
   RequirePositive("motion_check_resolution", motion_check_resolution);
   RequirePositive("length_search_tolerance", length_search_tolerance);
+  RequireNonNegative("uav_tracking_tolerance", uav_tracking_tolerance);
+  RequireNonNegative("length_tracking_tolerance", length_tracking_tolerance);
 }
 
 }  // namespace marsupial

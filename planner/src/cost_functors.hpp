@@ -336,18 +336,23 @@ struct TetherClearanceResidual {
   double weight;
 };
 
-/// w * max(0, ratio * |A - O| - L) and w * max(0, L - max_length): the length bounds.
+/// w * max(0, ratio * (|A - O| + r) + δ - L) and w * max(0, L - max_length): the length bounds
+/// (r, δ the tracking tolerances of robust lengths, else 0).
 struct TetherLengthResidual {
   double z_ground = 0.0;
   Eigen::Vector3d p_GO = Eigen::Vector3d::Zero();
   double min_slack_ratio = 1.005;
   double max_length = 18.95;
   double weight = 1.0;
+  double uav_tolerance = 0.0;     ///< r [m].
+  double length_tolerance = 0.0;  ///< δ [m].
   template <typename T>
   bool operator()(const T* ugv, const T* uav, const T* length, T* r) const {
     const Eigen::Matrix<T, 3, 1> p_WO = OutletOf(ugv, z_ground, p_GO);
     const Eigen::Matrix<T, 3, 1> p_WA(uav[0], uav[1], uav[2]);
-    r[0] = Hinge(T(min_slack_ratio) * SmoothNorm<T, 3>(p_WA - p_WO) - length[0], weight);
+    r[0] = Hinge(T(min_slack_ratio) * (SmoothNorm<T, 3>(p_WA - p_WO) + T(uav_tolerance)) +
+                     T(length_tolerance) - length[0],
+                 weight);
     r[1] = Hinge(length[0] - T(max_length), weight);
     return true;
   }

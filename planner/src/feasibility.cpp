@@ -85,8 +85,12 @@ const char* ToString(StateStatus status) {
       return "uav_outside_workspace";
     case StateStatus::kUavTooClose:
       return "uav_too_close";
+    case StateStatus::kUavTooLow:
+      return "uav_too_low";
     case StateStatus::kTetherBlocked:
       return "tether_blocked";
+    case StateStatus::kTetherTooTense:
+      return "tether_too_tense";
   }
   return "";
 }
@@ -104,6 +108,17 @@ FeasibilityOptions MakeFeasibilityOptions(const RobotConfig& robot,
   options.weight_per_length = tether.WeightPerLength();
   options.motion_resolution = planner.motion_check_resolution;
   options.length_tolerance = planner.length_search_tolerance;
+  options.robust = std::nullopt;
+  if (planner.robust_lengths) {
+    options.robust = TrackingTolerances{.uav = planner.uav_tracking_tolerance,
+                                        .length = planner.length_tracking_tolerance};
+  }
+  options.uav_ground_clearance = robot.uav.radius + kUavGroundMargin;
+  options.max_tension = tether.max_tension;
+  options.uav_loads = UavLoadLimits{.mass = robot.uav.mass,
+                       .max_accel = robot.uav.max_accel,
+                       .thrust_headroom = robot.uav.thrust_headroom,
+                       .linear_density = tether.linear_density};
   options.ugv_radius = robot.ugv.FootprintRadius();
   options.ugv_body = maps::UgvBody::Of(robot.ugv);
   options.p_GO = robot.winch.p_GO;
@@ -143,6 +158,80 @@ double FeasibilityChecker::UavClearance(const Eigen::Vector3d& p_WA) const {
   return world_.field.Distance(p_WA);
 }
 
+bool FeasibilityChecker::UavAboveGround(const Eigen::Vector3d& p_WA) const {
+  const std::optional<double> ground = world_.ground.HeightBelow(p_WA.x(), p_WA.y(), p_WA.z());
+  return !ground || p_WA.z() - *ground >= options_.uav_ground_clearance;
+}
+
+double FeasibilityChecker::ShortestAllowedLength(const Eigen::Vector3d& p_WO,
+                                                 const Eigen::Vector3d& p_WA) const {
+  const double distance = (p_WA - p_WO).norm();
+  double shortest = options_.min_slack_ratio * distance;
+  if (options_.robust) {
+    shortest =
+        options_.min_slack_ratio * (distance + options_.robust->uav) + options_.robust->length;
+  }
+  return std::max(shortest, options_.min_tether_length);
+}
+
+bool FeasibilityChecker::LoadsAllow(const Eigen::Vector3d& p_WO,
+                                    const Eigen::Vector3d& p_WA,
+                                    double length,
+                                    double ground_z) const {
+  if (!options_.max_tension && !options_.uav_loads) return true;
+  TetherState state{.p_WO = p_WO,
+                    .p_WA = p_WA,
+                    .length = length,
+                    .weight_per_length = options_.weight_per_length,
+                    .ground_z = ground_z};
+  if (options_.robust) state = WorstTensionState(state, *options_.robust);
+  const TetherLoad load = PredictTetherLoad(state);
+  if (options_.max_tension && !(load.tension_uav <= *options_.max_tension)) return false;
+  if (!options_.uav_loads) return true;
+  return ThrustNeeded(load, *options_.uav_loads) <=
+         options_.uav_loads->thrust_share * ThrustLimit(*options_.uav_loads, state.length);
+}
+
+double FeasibilityChecker::RobustTetherMargin(const Eigen::Vector3d& p_WO,
+                                              const Eigen::Vector3d& p_WA,
+                                              double length,
+                                              double ground_z,
+                                              double required,
+                                              int count) const {
+  const double slack_excess = length - ShortestAllowedLength(p_WO, p_WA);
+  if (slack_excess < -1e-9) return -1.0 + slack_excess;
+  if (count <= 0) {
+    count = static_cast<int>(std::ceil(length / options_.tether_sample_spacing)) + 1;
+    count = std::clamp(count, kMinTetherPoints, kMaxTetherPoints);
+  }
+  const std::vector<Eigen::Vector3d> points = TetherPoints(p_WO, p_WA, length, ground_z, count);
+  std::vector<double> distance(points.size());
+  double nominal = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    distance[k] = world_.field.Distance(points[k]);
+    nominal = std::min(nominal, distance[k] - required);
+  }
+  if (!options_.robust || nominal < 0.0) return nominal;
+  const std::vector<double> bound =
+      TetherDisplacementBound({.p_WO = p_WO,
+                               .p_WA = p_WA,
+                               .length = length,
+                               .weight_per_length = options_.weight_per_length,
+                               .ground_z = ground_z},
+                              *options_.robust,
+                              count);
+  // Segment by segment: the displaced one lies within the larger end bound of the planned one,
+  // whose points are within half its length of an end.
+  double margin = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    const double half = 0.5 * (points[k + 1] - points[k]).norm();
+    margin = std::min(margin,
+                      std::min(distance[k], distance[k + 1]) - std::max(bound[k], bound[k + 1]) -
+                          half - required);
+  }
+  return margin;
+}
+
 std::vector<Eigen::Vector3d> FeasibilityChecker::TetherPoints(const Eigen::Vector3d& p_WO,
                                                               const Eigen::Vector3d& p_WA,
                                                               double length,
@@ -165,18 +254,25 @@ double FeasibilityChecker::TetherClearance(const std::vector<Eigen::Vector3d>& p
 
 std::optional<double> FeasibilityChecker::ShortestTether(const Eigen::Vector3d& p_WO,
                                                          const Eigen::Vector3d& p_WA,
-                                                         double ground_z) const {
-  const double distance = (p_WA - p_WO).norm();
+                                                         double ground_z,
+                                                         bool loads,
+                                                         bool* loads_refused) const {
   const double required = options_.tether_clearance + options_.margin;
   TetherSearchOptions search;
   search.tolerance = options_.length_tolerance;
   const TetherSearchResult result = FindShortestTether(
       [&](double length) {
+        // Tension falls as the length grows: a refused length is one more to lengthen.
+        if (loads && !LoadsAllow(p_WO, p_WA, length, ground_z)) {
+          if (loads_refused != nullptr) *loads_refused = true;
+          return -1.0;
+        }
+        if (options_.robust) return RobustTetherMargin(p_WO, p_WA, length, ground_z, required);
         const catenary::Catenary shape =
             TetherShape(p_WO, p_WA, length, options_.weight_per_length, ground_z);
         return TracedTetherMargin(world_.field, shape, options_.tether_sample_spacing, required);
       },
-      std::max(options_.min_slack_ratio * distance, options_.min_tether_length),
+      ShortestAllowedLength(p_WO, p_WA),
       options_.max_tether_length,
       search);
   if (!result.found) return std::nullopt;
@@ -213,9 +309,16 @@ StateCheck FeasibilityChecker::CheckState(const Eigen::Vector2d& ugv_xy,
     check.status = StateStatus::kUavTooClose;
     return check;
   }
-  const std::optional<double> length = ShortestTether(check.p_WO, p_WA, *z);
+  if (!UavAboveGround(p_WA)) {
+    check.status = StateStatus::kUavTooLow;
+    return check;
+  }
+  bool loads_refused = false;
+  const std::optional<double> length = ShortestTether(check.p_WO, p_WA, *z, true, &loads_refused);
   if (!length) {
-    check.status = StateStatus::kTetherBlocked;
+    check.status = loads_refused && ShortestTether(check.p_WO, p_WA, *z, false)
+                       ? StateStatus::kTetherTooTense
+                       : StateStatus::kTetherBlocked;
     return check;
   }
   check.tether_length = *length;
@@ -278,15 +381,20 @@ bool FeasibilityChecker::CheckMotion(const StateCheck& from,
         uav_checked = p_WA;
         uav_excess = clearance - uav_required;
       }
+      if (!UavAboveGround(p_WA)) return false;
     }
     if (std::abs(p_WG.z() - z) > world_.field.resolution() * 2.0 + 0.1) return false;
     z = p_WG.z();
     const Eigen::Vector3d p_WO = Outlet(p_WG, options_.ugv_yaw);
     if (length > options_.max_tether_length + 1e-9) return false;
-    if (length < options_.min_slack_ratio * (p_WA - p_WO).norm() - 1e-9) return false;
-    if (length < options_.min_tether_length - 1e-9) return false;
+    if (length < ShortestAllowedLength(p_WO, p_WA) - 1e-9) return false;
+    if (!LoadsAllow(p_WO, p_WA, length, p_WG.z())) return false;
     std::vector<Eigen::Vector3d> points = TetherPoints(p_WO, p_WA, length, p_WG.z(), count);
-    if (!PointsKeep(world_.field, points, length / (count - 1), tether_required)) return false;
+    if (options_.robust
+            ? RobustTetherMargin(p_WO, p_WA, length, p_WG.z(), tether_required, count) < 0.0
+            : !PointsKeep(world_.field, points, length / (count - 1), tether_required)) {
+      return false;
+    }
     if (!SweptSurfaceClear(previous, points)) return false;
     previous = std::move(points);
   }

@@ -75,9 +75,15 @@ std::string StateProblem(const StateCheck& check, const FeasibilityOptions& opti
     case StateStatus::kUavTooClose:
       return "UAV " + Format(check.clearance.uav) + " m from the obstacles, below " +
              Format(options.uav_clearance) + " m";
+    case StateStatus::kUavTooLow:
+      return "UAV centre less than " + Format(options.uav_ground_clearance) +
+             " m above the ground (its radius plus " + Format(kUavGroundMargin) + " m)";
     case StateStatus::kTetherBlocked:
       return "no tether length up to " + Format(options.max_tether_length) +
              " m keeps the tether " + Format(options.tether_clearance) + " m from the obstacles";
+    case StateStatus::kTetherTooTense:
+      return "every tether length that keeps the clearance pulls the UAV beyond "
+             "tether.max_tension or its thrust share";
   }
   return "";
 }
@@ -123,6 +129,21 @@ std::vector<PlannedWaypoint> ToWaypoints(const Trajectory& trajectory,
   return out;
 }
 
+// The tensions each waypoint's catenary predicts at the UAV and at the outlet.
+void AddPredictedTensions(std::vector<PlannedWaypoint>& waypoints,
+                          const Eigen::Vector3d& p_GO,
+                          double weight_per_length) {
+  for (PlannedWaypoint& w : waypoints) {
+    const TetherLoad load = PredictTetherLoad({.p_WO = UgvPointInWorld(w.p_WG, w.yaw_WG, p_GO),
+                                               .p_WA = w.p_WA,
+                                               .length = w.tether_length,
+                                               .weight_per_length = weight_per_length,
+                                               .ground_z = w.p_WG.z()});
+    w.predicted_tension_uav_n = load.tension_uav;
+    w.predicted_tension_outlet_n = load.tension_outlet;
+  }
+}
+
 PathFigures Figures(const Trajectory& trajectory, const VerifyReport& report) {
   PathFigures figures;
   figures.min_tether_length = std::numeric_limits<double>::infinity();
@@ -144,6 +165,7 @@ PathFigures Figures(const Trajectory& trajectory, const VerifyReport& report) {
   figures.turning_angle = TurningAngle(ugv) + TurningAngle(uav);
   figures.smoothness = TurningCost(ugv) + TurningCost(uav);
   figures.clearance = report.minimum;
+  figures.min_slack_ratio = report.min_slack_ratio;
   figures.violations = report.violations.size();
   return figures;
 }
@@ -263,13 +285,25 @@ double ExactTetherClearance(const std::vector<Eigen::Vector3d>& points,
 }
 
 // Lengthens the tether of a valid state until its exact clearance (the voxels, as VerifyPath
-// sees them) keeps the required one: the start and the goal states are the path's ends and get
-// no interpolation margin. False when no length up to the maximum does.
+// sees them, over the tracking tolerances with robust lengths) keeps the required one: the start
+// and the goal states are the path's ends and get no interpolation margin. False when no length
+// up to the maximum does.
 bool MakeTetherExact(StateCheck& state,
                      const FeasibilityChecker& checker,
-                     const maps::OccupancyMap& obstacles) {
+                     const maps::OccupancyMap& obstacles,
+                     const VerifyOptions& verify_options) {
   const FeasibilityOptions& o = checker.options();
   const auto margin = [&](double length) {
+    if (o.robust) {
+      VerifyOptions v = verify_options;
+      v.check_ugv = false;
+      const VerifyReport report = VerifyPath(
+          {{.p_WG = state.p_WG, .yaw_WG = o.ugv_yaw, .p_WA = state.p_WA, .tether_length = length}},
+          obstacles,
+          v);
+      return std::min(report.min_length_excess,
+                      report.minimum.tether - (o.tether_clearance + 0.005));
+    }
     const std::vector<Eigen::Vector3d> points =
         checker.TetherPoints(state.p_WO, state.p_WA, length, state.p_WG.z());
     // 5 mm for the exact check's own, coarser polyline.
@@ -322,6 +356,8 @@ const char* ToString(PlanStatus status) {
       return "goal_in_collision";
     case PlanStatus::kGoalUnreachable:
       return "goal_unreachable";
+    case PlanStatus::kTetherTooTense:
+      return "tether_too_tense";
     case PlanStatus::kNoSolution:
       return "no_solution";
     case PlanStatus::kVerificationFailed:
@@ -340,6 +376,13 @@ VerifyOptions MakeVerifyOptions(const Scenario& scenario) {
   options.ugv_body = maps::UgvBody::Of(scenario.robot.ugv);
   options.p_GO = scenario.robot.winch.p_GO;
   options.weight_per_length = scenario.tether.WeightPerLength();
+  if (scenario.planner.robust_lengths) {
+    options.robust = TrackingTolerances{.uav = scenario.planner.uav_tracking_tolerance,
+                                        .length = scenario.planner.length_tracking_tolerance};
+  }
+  options.max_tension = scenario.tether.max_tension;
+  options.loads =
+      MakeFeasibilityOptions(scenario.robot, scenario.tether, scenario.planner).uav_loads;
   return options;
 }
 
@@ -366,6 +409,14 @@ PlanResult Plan(const Scenario& scenario,
                   "UAV goal " + Format(goal) + " is " + Format(goal_clearance) +
                       " m from the obstacles, below the UAV clearance " +
                       Format(options.uav_clearance) + " m");
+  }
+  if (const std::optional<double> floor = world.ground.HeightBelow(goal.x(), goal.y(), goal.z());
+      floor && goal.z() - *floor < options.uav_ground_clearance) {
+    return Refuse(PlanStatus::kGoalInCollision,
+                  "UAV goal " + Format(goal) + " is " + Format(goal.z() - *floor) +
+                      " m above the ground, below the UAV's radius plus " +
+                      Format(kUavGroundMargin) + " m (" + Format(options.uav_ground_clearance) +
+                      " m)");
   }
   // The start.
   const Eigen::Vector2d start_xy = scenario.start.p_WG_xy;
@@ -423,7 +474,7 @@ PlanResult Plan(const Scenario& scenario,
   {
     StateCheck start_state = checker.CheckState(start_xy, start_uav);
     if (start_state.status == StateStatus::kValid &&
-        !MakeTetherExact(start_state, checker, world.obstacles)) {
+        !MakeTetherExact(start_state, checker, world.obstacles, verify_options)) {
       return Refuse(PlanStatus::kStartInCollision,
                     "start: no tether length up to " + Format(options.max_tether_length) +
                         " m keeps the tether " + Format(options.tether_clearance) +
@@ -434,6 +485,7 @@ PlanResult Plan(const Scenario& scenario,
 
   // Goal configurations: the UGV where it starts, under the goal, on the way, and around it.
   std::vector<JointState> goal_states;
+  int too_tense = 0;
   {
     std::mt19937_64 rng(scenario.seed);
     const Eigen::Vector2d goal_xy = goal.head<2>();
@@ -456,12 +508,24 @@ PlanResult Plan(const Scenario& scenario,
         }
       }
       StateCheck goal_state = checker.CheckState(xy, goal);
+      if (goal_state.status == StateStatus::kTetherTooTense) ++too_tense;
       if (goal_state.status == StateStatus::kValid &&
-          MakeTetherExact(goal_state, checker, world.obstacles)) {
+          MakeTetherExact(goal_state, checker, world.obstacles, verify_options)) {
         goal_states.push_back({xy, goal});
         states.Insert(goal_states.back(), goal_state);
       }
     }
+  }
+  if (goal_states.empty() && too_tense > 0) {
+    return Refuse(PlanStatus::kTetherTooTense,
+                  "at " + std::to_string(too_tense) + " UGV position(s) a tether that keeps " +
+                      Format(options.tether_clearance) + " m from the obstacles to the UAV goal " +
+                      Format(goal) + " pulls the UAV harder than tether.max_tension = " +
+                      (options.max_tension ? Format(*options.max_tension) : std::string("-")) +
+                      " N or " +
+                      Format(options.uav_loads ? options.uav_loads->thrust_share : 1.0) +
+                      " of its thrust limit allows (over the tracking tolerances); none other "
+                      "keeps the clearance");
   }
   if (goal_states.empty()) {
     return Refuse(PlanStatus::kGoalUnreachable,
@@ -674,6 +738,7 @@ PlanResult Plan(const Scenario& scenario,
   }
   result.status = PlanStatus::kSolved;
   result.reason = "UAV within " + Format(scenario.goal.tolerance) + " m of " + Format(goal);
+  AddPredictedTensions(output_waypoints, options.p_GO, options.weight_per_length);
   result.waypoints = std::move(output_waypoints);
   return result;
 }

@@ -273,6 +273,9 @@ OptimizerOutcome Solve(const Trajectory& input,
     return add > 0.0 ? threshold + add : std::min(threshold, input_distance);
   };
   const auto field_distance = [&](const Eigen::Vector3d& p) { return world.field.Distance(p); };
+  std::vector<double> tether_fractions;
+  for (int k = 0; k < TetherClearanceResidual::kPoints; ++k)
+    tether_fractions.push_back(TetherClearanceResidual::Fraction(k));
   // The targets of the tether points of UGV (x, y) on ground z, UAV and length.
   const auto tether_targets = [&](const Eigen::Vector2d& ugv,
                                   double z,
@@ -285,11 +288,22 @@ OptimizerOutcome Solve(const Trajectory& input,
     const Eigen::Vector3d p_WO(
         ugv.x() + feasibility.p_GO.x(), ugv.y() + feasibility.p_GO.y(), z + feasibility.p_GO.z());
     const catenary::CatenaryCurve<double> curve(p_WO, uav, length);
+    // With robust lengths each point aims farther by how far the tether moves within the
+    // tracking tolerances.
+    std::vector<double> moved(TetherClearanceResidual::kPoints, 0.0);
+    if (feasibility.robust) {
+      moved = TetherDisplacementBound({.p_WO = p_WO,
+                                       .p_WA = uav,
+                                       .length = length,
+                                       .weight_per_length = feasibility.weight_per_length},
+                                      *feasibility.robust,
+                                      tether_fractions);
+    }
     for (int k = 0; k < TetherClearanceResidual::kPoints; ++k) {
       const Eigen::Vector3d p = curve.PointAt(TetherClearanceResidual::Fraction(k));
-      const double d = field_distance(p);
+      const double d = field_distance(p) - moved[k];
       nearest = std::min(nearest, d);
-      targets[k] = aim(tether_threshold, d, add);
+      targets[k] = aim(tether_threshold, d, add) + moved[k];
     }
     return targets;
   };
@@ -300,6 +314,7 @@ OptimizerOutcome Solve(const Trajectory& input,
     return add > 0.0 || nearest < threshold + kActivation;
   };
 
+  const TrackingTolerances robust = feasibility.robust.value_or(TrackingTolerances{0.0, 0.0});
   for (std::size_t i = 0; i < n; ++i) {
     Block& b = blocks[i];
     const double z = input.points[i].p_WG.z();
@@ -366,7 +381,9 @@ OptimizerOutcome Solve(const Trajectory& input,
                                        .p_GO = feasibility.p_GO,
                                        .min_slack_ratio = feasibility.min_slack_ratio,
                                        .max_length = feasibility.max_tether_length,
-                                       .weight = w.tether_length}),
+                                       .weight = w.tether_length,
+                                       .uav_tolerance = robust.uav,
+                                       .length_tolerance = robust.length}),
           {b.ugv.data(), b.uav.data(), b.length.data()});
     }
   }
@@ -540,8 +557,10 @@ OptimizerOutcome Solve(const Trajectory& input,
     p.p_WG = Eigen::Vector3d(b.ugv[0], b.ugv[1], *z);
     p.p_WA = Eigen::Vector3d(b.uav[0], b.uav[1], b.uav[2]);
     const double distance = (p.p_WA - UgvPointInWorld(p.p_WG, 0.0, feasibility.p_GO)).norm();
+    const TrackingTolerances tolerances = feasibility.robust.value_or(TrackingTolerances{0.0, 0.0});
     const double shortest =
-        std::max(feasibility.min_slack_ratio * distance, feasibility.min_tether_length);
+        std::max(feasibility.min_slack_ratio * (distance + tolerances.uav) + tolerances.length,
+                 feasibility.min_tether_length);
     p.tether_length =
         std::clamp(b.length[0], shortest, std::max(feasibility.max_tether_length, shortest));
   }

@@ -25,7 +25,8 @@ constexpr double kBoxFinestCell = 0.05;
 // Tracks one rule's runs of violating states.
 class RunTracker {
  public:
-  RunTracker(ViolationKind kind, double required) : kind_(kind), required_(required) {}
+  RunTracker(ViolationKind kind, double required, bool robust = false)
+      : kind_(kind), required_(required), robust_(robust) {}
   void Add(bool violated,
            double position,
            double value,
@@ -69,8 +70,18 @@ class RunTracker {
                << " m)";
         break;
       case ViolationKind::kTetherTooShort:
-        reason << "tether length " << -open_->worst_value
-               << " m shorter than the straight outlet-UAV distance";
+        if (robust_) {
+          reason << "tether taut within the tracking tolerances: length less its tolerance is "
+                 << -open_->worst_value
+                 << " m shorter than the straight outlet-UAV distance plus the UAV's";
+        } else {
+          reason << "tether length " << -open_->worst_value
+                 << " m shorter than the straight outlet-UAV distance";
+        }
+        break;
+      case ViolationKind::kTetherLoad:
+        reason << "tether load " << -open_->worst_value
+               << " N beyond its limit (tether.max_tension at the UAV, or the thrust share)";
         break;
     }
     reason << " at waypoints " << open_->first_waypoint << ".." << open_->last_waypoint
@@ -84,6 +95,7 @@ class RunTracker {
  private:
   ViolationKind kind_;
   double required_;
+  bool robust_;
   std::optional<Violation> open_;
 };
 
@@ -113,6 +125,8 @@ const char* ToString(ViolationKind kind) {
       return "tether_clearance";
     case ViolationKind::kTetherTooShort:
       return "tether_too_short";
+    case ViolationKind::kTetherLoad:
+      return "tether_load";
   }
   return "";
 }
@@ -125,10 +139,12 @@ VerifyReport VerifyPath(const std::vector<Waypoint>& waypoints,
   constexpr double kInf = std::numeric_limits<double>::infinity();
   report.minimum = {kInf, kInf, kInf};
   report.min_length_excess = kInf;
+  report.min_slack_ratio = kInf;
   RunTracker uav(ViolationKind::kUavClearance, options.uav_clearance);
   RunTracker ugv(ViolationKind::kUgvClearance, options.ugv_clearance);
   RunTracker tether(ViolationKind::kTetherClearance, options.tether_clearance);
-  RunTracker length(ViolationKind::kTetherTooShort, 0.0);
+  RunTracker length(ViolationKind::kTetherTooShort, 0.0, options.robust.has_value());
+  RunTracker load(ViolationKind::kTetherLoad, 0.0);
 
   // The field's bounds on the exact distance at p: [interpolant - slack, interpolant + slack]
   // inside its grid, else [-inf, inf].
@@ -178,11 +194,35 @@ VerifyReport VerifyPath(const std::vector<Waypoint>& waypoints,
     }
     // Tether length and shape.
     const Eigen::Vector3d p_WO = UgvPointInWorld(s.p_WG, s.yaw_WG, options.p_GO);
-    const double excess = s.tether_length - (s.p_WA - p_WO).norm();
-    report.min_length_excess = std::min(report.min_length_excess, excess);
-    length.Add(excess < 0.0, position, excess, s.p_WA, report.violations);
     std::optional<double> ground_z;
     if (options.ground_contact) ground_z = s.p_WG.z();
+    const TetherState tether_state{.p_WO = p_WO,
+                                   .p_WA = s.p_WA,
+                                   .length = s.tether_length,
+                                   .weight_per_length = options.weight_per_length,
+                                   .ground_z = ground_z};
+    const double straight = (s.p_WA - p_WO).norm();
+    const double excess =
+        options.robust ? RobustSlack(tether_state, *options.robust) : s.tether_length - straight;
+    report.min_length_excess = std::min(report.min_length_excess, excess);
+    if (straight > 1e-9)
+      report.min_slack_ratio = std::min(report.min_slack_ratio, s.tether_length / straight);
+    length.Add(excess < 0.0, position, excess, s.p_WA, report.violations);
+    if (options.max_tension || options.loads) {
+      const TetherState worst =
+          options.robust ? WorstTensionState(tether_state, *options.robust) : tether_state;
+      const TetherLoad predicted = PredictTetherLoad(worst);
+      double headroom = std::numeric_limits<double>::infinity();
+      if (options.max_tension) headroom = *options.max_tension - predicted.tension_uav;
+      if (options.loads) {
+        headroom =
+            std::min(headroom,
+                     options.loads->thrust_share * ThrustLimit(*options.loads, worst.length) -
+                         ThrustNeeded(predicted, *options.loads));
+      }
+      if (std::isnan(headroom)) headroom = -std::numeric_limits<double>::infinity();
+      load.Add(headroom < 0.0, position, headroom, s.p_WA, report.violations);
+    }
     const catenary::Catenary shape =
         catenary::SolveCatenary({.p_WO = p_WO,
                                  .p_WA = s.p_WA,
@@ -192,16 +232,22 @@ VerifyReport VerifyPath(const std::vector<Waypoint>& waypoints,
     const int count =
         std::max(2, static_cast<int>(std::ceil(shape.length / options.tether_spacing)) + 1);
     const std::vector<Eigen::Vector3d> points = catenary::SamplePoints(shape, count);
+    // With robust lengths, a displaced tether's segment lies within the larger end bound of the
+    // planned one.
+    std::vector<double> bound(points.size(), 0.0);
+    if (options.robust) bound = TetherDisplacementBound(tether_state, *options.robust, count);
     // Segment by segment; a segment lies within half its length of its midpoint.
     double d_tether = search_cap(options.tether_clearance, report.minimum.tether);
     std::size_t nearest = points.size();
     for (std::size_t k = 0; k + 1 < points.size(); ++k) {
       const Eigen::Vector3d mid = 0.5 * (points[k] + points[k + 1]);
       const double half_length = 0.5 * (points[k + 1] - points[k]).norm();
+      const double moved = std::max(bound[k], bound[k + 1]);
       const auto [low, high] = field_bounds(mid);
-      if (low - half_length >= d_tether) continue;
+      if (low - half_length - moved >= d_tether) continue;
       const double d = maps::ExactSegmentClearance(
-          obstacles, points[k], points[k + 1], std::min(d_tether, high));
+                           obstacles, points[k], points[k + 1], std::min(d_tether + moved, high)) -
+                       moved;
       if (d < d_tether) {
         d_tether = d;
         nearest = k;
@@ -251,6 +297,7 @@ VerifyReport VerifyPath(const std::vector<Waypoint>& waypoints,
   ugv.Close(report.violations);
   tether.Close(report.violations);
   length.Close(report.violations);
+  load.Close(report.violations);
   std::sort(report.violations.begin(), report.violations.end(), [](const auto& x, const auto& y) {
     return x.first_waypoint < y.first_waypoint;
   });

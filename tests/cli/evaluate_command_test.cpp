@@ -137,7 +137,7 @@ TEST(EvaluateCommand, ARunNotValidatedUnderItsConfigExitsOneWithTheReason) {
     std::ifstream in(dir / "config.yaml");
     config.assign(std::istreambuf_iterator<char>(in), {});
   }
-  const std::string unset = "max_tension: ~";
+  const std::string unset = "max_tension: 50";
   const auto at = config.find(unset);
   ASSERT_NE(at, std::string::npos) << config;
   config.replace(at, unset.size(), "max_tension: 0.01");

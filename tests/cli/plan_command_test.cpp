@@ -135,7 +135,7 @@ TEST(PlanCommand, SigintDuringTheSearchExits130WithinASecondWithWholeFiles) {
   // plan.json is whole and says where it stopped; no plan.yaml for an unfinished plan.
   std::ifstream in(dir / "out" / "plan.json");
   const nlohmann::json plan = nlohmann::json::parse(in);
-  EXPECT_EQ(plan.at("schema"), "marsupial-plan/1");
+  EXPECT_EQ(plan.at("schema"), "marsupial-plan/2");
   EXPECT_EQ(plan.at("status"), "interrupted");
   const std::string reason = plan.at("reason");
   EXPECT_EQ(reason.rfind("stopped during the search after ", 0), 0u) << reason;

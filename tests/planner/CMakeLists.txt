@@ -36,3 +36,13 @@ marsupial_test(planner_feasibility_test SOURCES feasibility_test.cpp DEPS marsup
 marsupial_test(planner_law_timing_test SOURCES law_timing_test.cpp DEPS marsupial::planner
                LABEL unit)
 target_include_directories(planner_law_timing_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
+
+marsupial_test(planner_robust_tether_test SOURCES robust_tether_test.cpp DEPS marsupial::planner
+               LABEL unit)
+
+marsupial_test(planner_tether_load_test SOURCES tether_load_test.cpp
+               DEPS marsupial::planner marsupial::sim LABEL unit)
+
+# Plans four queries of the shared data twice (robust lengths on and off) and sweeps them.
+marsupial_test(planner_robust_tether_sweep_test SOURCES robust_tether_sweep_test.cpp
+               DEPS marsupial::planner marsupial::pipeline LABEL long)

@@ -186,6 +186,36 @@ TEST(Plan, RefusesAStartInCollision) {
   EXPECT_EQ(Plan(scenario, world).status, PlanStatus::kStartInCollision);
 }
 
+// The tension at the UAV of any catenary is at least w (z_A - z_lowest), and its lowest point is
+// no higher than the outlet (1.25 m): with the UAV goal at z = 3 m every tether pulls it with at
+// least 0.654 N/m x 1.75 m = 1.14 N, above a 1 N bound.
+TEST(Plan, RefusesAGoalWhoseTethersAllExceedTheMaxTension) {
+  const maps::World world = WallWorld();
+  Scenario scenario = WallScenario();
+  scenario.tether.max_tension = 1.0;
+  const PlanResult r = Plan(scenario, world);
+  EXPECT_EQ(r.status, PlanStatus::kTetherTooTense) << r.reason;
+  EXPECT_NE(r.reason.find("tether.max_tension = 1"), std::string::npos) << r.reason;
+  // Without the bound the same query is solved, every predicted tension finite and below 50 N.
+  scenario.tether.max_tension = 50.0;
+  const PlanResult solved = Plan(scenario, world);
+  ASSERT_EQ(solved.status, PlanStatus::kSolved) << solved.reason;
+  for (const PlannedWaypoint& w : solved.waypoints) {
+    EXPECT_GT(w.predicted_tension_uav_n, 0.0);
+    EXPECT_LT(w.predicted_tension_uav_n, 50.0);
+    EXPECT_GT(w.predicted_tension_outlet_n, 0.0);
+  }
+}
+
+TEST(Plan, RefusesAGoalLowerAboveTheGroundThanTheUavRadiusAndItsMargin) {
+  const maps::World world = WallWorld();
+  Scenario scenario = WallScenario();
+  scenario.goal.p_WA = {-2.0, 2.0, 0.35};  // radius 0.3 + 0.1 needs 0.4
+  const PlanResult r = Plan(scenario, world);
+  EXPECT_EQ(r.status, PlanStatus::kGoalInCollision) << r.reason;
+  EXPECT_NE(r.reason.find("above the ground"), std::string::npos) << r.reason;
+}
+
 TEST(Plan, ReportsNoSolutionWhenTheWallIsTooHigh) {
   const maps::World world = WallWorld(4.9);
   Scenario scenario = WallScenario();

@@ -11,7 +11,7 @@
 namespace marsupial::eval {
 
 /// schema key of the plan.json this build writes.
-inline constexpr const char* kPlanSchema = "marsupial-plan/1";
+inline constexpr const char* kPlanSchema = "marsupial-plan/2";
 
 /// The planned waypoints as a mission, with their times.
 Mission ToMission(const planner::PlanResult& result);

@@ -52,6 +52,11 @@ struct PlannerConfig {
   double uav_cost_weight = 1.0;            ///< Cost per metre of UAV path, >= 0; not both zero.
   double motion_check_resolution = 0.05;   ///< Spacing of checked states along a motion [m], > 0.
   double length_search_tolerance = 0.005;  ///< Precision of the tether length search [m], > 0.
+  /// Plan tether lengths that keep the tether clearance, and the tether slack, for every state
+  /// within the tracking tolerances below (docs/planner.md).
+  bool robust_lengths = true;
+  double uav_tracking_tolerance = 0.1;      ///< UAV anywhere within this of its plan [m], >= 0.
+  double length_tracking_tolerance = 0.05;  ///< Length within this of its plan [m], >= 0.
 
   /// Throws InputError naming the first field that breaks its rule.
   void Validate() const;
@@ -70,6 +75,9 @@ void VisitFields(PlannerConfig& c, V&& v) {
   v("uav_cost_weight", c.uav_cost_weight);
   v("motion_check_resolution", c.motion_check_resolution);
   v("length_search_tolerance", c.length_search_tolerance);
+  v("robust_lengths", c.robust_lengths);
+  v("uav_tracking_tolerance", c.uav_tracking_tolerance);
+  v("length_tracking_tolerance", c.length_tracking_tolerance);
 }
 
 }  // namespace marsupial

@@ -24,8 +24,9 @@ struct TetherConfig {
   double helix_radius = 0.14;  ///< Radius of the initial coil's helix [m], > 0.
   double clearance = 0.2;      ///< Required distance from the tether to obstacles [m], >= 0.
   double friction = 0.5;       ///< Coulomb friction against ground and obstacles, >= 0.
-  /// Largest tension the tether may carry at the UAV [N], > 0; none: not judged.
-  std::optional<double> max_tension{};
+  /// Largest tension the tether may carry at the UAV [N], > 0: the planner bounds its predicted
+  /// tension over the tracking tolerances, the verdict the simulated one; none: neither.
+  std::optional<double> max_tension = 50.0;
 
   /// Weight per length [N/m].
   double WeightPerLength() const { return linear_density * kGravity; }

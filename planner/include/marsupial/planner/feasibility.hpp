@@ -12,6 +12,8 @@
 #include "marsupial/mission/planner_config.hpp"
 #include "marsupial/mission/robot_config.hpp"
 #include "marsupial/mission/tether_config.hpp"
+#include "marsupial/planner/robust_tether.hpp"
+#include "marsupial/planner/tether_load.hpp"
 
 namespace marsupial::planner {
 
@@ -29,7 +31,9 @@ enum class StateStatus {
   kUgvTooClose,          ///< UGV body closer to the obstacles than its clearance.
   kUavOutsideWorkspace,  ///< UAV outside the workspace box.
   kUavTooClose,          ///< UAV closer to the obstacles than its clearance.
+  kUavTooLow,            ///< UAV centre lower above the ground than uav_ground_clearance.
   kTetherBlocked,        ///< No tether length in range keeps the tether clearance.
+  kTetherTooTense,       ///< Lengths that keep the clearance load the UAV beyond its limits.
 };
 
 /// "valid", "ugv_not_drivable", ...
@@ -63,6 +67,18 @@ struct FeasibilityOptions {
   double tether_sample_spacing = 0.05;
   double motion_resolution = 0.05;  ///< Spacing of checked states along a motion [m], > 0.
   double length_tolerance = 0.005;  ///< Precision of the tether length search [m], > 0.
+  /// Tether lengths keep the tether clearance and slack over these tolerances (robust lengths);
+  /// none: at the planned state only (MakeFeasibilityOptions sets them from the scenario).
+  std::optional<TrackingTolerances> robust{};
+  /// Height of the UAV centre above the ground under it [m] (its radius plus kUavGroundMargin):
+  /// the simulator holds the UAV's sphere out of the ground too.
+  double uav_ground_clearance = 0.4;
+  /// Largest tension at the UAV over the tracking tolerances [N] (TetherConfig::max_tension);
+  /// none: not bounded.
+  std::optional<double> max_tension{};
+  /// A state is refused when its worst tension asks more thrust than this share of the limit;
+  /// none: no thrust rule.
+  std::optional<UavLoadLimits> uav_loads{};
   /// UGV body (maps::UgvBody), held at heading `ugv_yaw` [rad] along the whole plan (the UGV
   /// is holonomic). `ugv_radius` (the footprint's circumradius) is what the optimiser keeps
   /// around the body's axis [m].
@@ -71,6 +87,9 @@ struct FeasibilityOptions {
   double ugv_radius = 0.5;
   Eigen::Vector3d p_GO = Eigen::Vector3d(0.0, 0.0, 1.25);  ///< Outlet in the UGV frame [m].
 };
+
+/// Kept above the UAV's radius over the ground [m]: the verdict's UAV tracking limit.
+inline constexpr double kUavGroundMargin = 0.1;
 
 /// The options a scenario's robot, tether and planner settings imply.
 FeasibilityOptions MakeFeasibilityOptions(const RobotConfig& robot,
@@ -95,6 +114,28 @@ class FeasibilityChecker {
   double UgvClearance(const Eigen::Vector3d& p_WG, double needed) const;
   /// UAV clearance from the field [m].
   double UavClearance(const Eigen::Vector3d& p_WA) const;
+  /// False when the UAV centre is less than uav_ground_clearance above the ground under it.
+  bool UavAboveGround(const Eigen::Vector3d& p_WA) const;
+  /// The tether's clearance beyond `required` at length L [m], from the field at `count` >= 2
+  /// catenary points (0: from tether_sample_spacing): with robust lengths, the smallest over the
+  /// tracking tolerances (the displacement bound, less half a point spacing, the displaced polyline
+  /// lying within that of the planned one), -1 - shortfall where the slack rule fails.
+  double RobustTetherMargin(const Eigen::Vector3d& p_WO,
+                            const Eigen::Vector3d& p_WA,
+                            double length,
+                            double ground_z,
+                            double required,
+                            int count = 0) const;
+  /// Shortest length the slack rule allows: ratio x straight distance (with robust lengths,
+  /// L - δ >= ratio x (|A - O| + r)) and never below min_tether_length [m].
+  double ShortestAllowedLength(const Eigen::Vector3d& p_WO, const Eigen::Vector3d& p_WA) const;
+  /// True when the tether's worst state over the tracking tolerances (WorstTensionState) keeps
+  /// its tension at the UAV within max_tension and the thrust it asks (ThrustNeeded) within
+  /// uav_loads.thrust_share of ThrustLimit.
+  bool LoadsAllow(const Eigen::Vector3d& p_WO,
+                  const Eigen::Vector3d& p_WA,
+                  double length,
+                  double ground_z) const;
   /// Catenary points from p_WO to p_WA for length L (resting on the ground at ground_z), with
   /// `count` points (0: from tether_sample_spacing).
   std::vector<Eigen::Vector3d> TetherPoints(const Eigen::Vector3d& p_WO,
@@ -105,9 +146,12 @@ class FeasibilityChecker {
   /// Smallest field distance over TetherPoints [m].
   double TetherClearance(const std::vector<Eigen::Vector3d>& points) const;
   /// Shortest feasible tether length by FindShortestTether, or nullopt.
+  /// `loads`: also LoadsAllow; `loads_refused` (when given) tells whether it refused a length.
   std::optional<double> ShortestTether(const Eigen::Vector3d& p_WO,
                                        const Eigen::Vector3d& p_WA,
-                                       double ground_z) const;
+                                       double ground_z,
+                                       bool loads = true,
+                                       bool* loads_refused = nullptr) const;
 
   /// Checks a joint state; `near_z` as in GroundHeight.
   StateCheck CheckState(const Eigen::Vector2d& ugv_xy,

@@ -23,9 +23,12 @@ enum class PlanStatus {
   kGoalOutsideWorkspace,   ///< The UAV goal lies outside the workspace.
   kGoalInCollision,        ///< The UAV goal is closer to the obstacles than its clearance.
   kGoalUnreachable,        ///< No valid joint state (UGV position, tether) has the UAV at the goal.
-  kNoSolution,             ///< No path found within the time limit.
-  kVerificationFailed,     ///< A path was found but fails the exact check.
-  kInterrupted,            ///< The caller's stop condition ended it.
+  /// Every joint state with the UAV at the goal whose tether keeps its clearance loads the UAV
+  /// beyond tether.max_tension or its thrust share.
+  kTetherTooTense,
+  kNoSolution,          ///< No path found within the time limit.
+  kVerificationFailed,  ///< A path was found but fails the exact check.
+  kInterrupted,         ///< The caller's stop condition ended it.
 };
 
 /// "solved", "start_not_drivable", ...
@@ -38,6 +41,8 @@ struct PlannedWaypoint {
   Eigen::Vector3d p_WA = Eigen::Vector3d::Zero();  ///< UAV [m].
   double tether_length = 0.0;                      ///< [m].
   double time_s = 0.0;                             ///< Time of arrival from the start [s].
+  double predicted_tension_uav_n = 0.0;     ///< The planned catenary's tension at the UAV [N].
+  double predicted_tension_outlet_n = 0.0;  ///< Its tension at the outlet [N].
 };
 
 /// Figures of one path (before or after optimisation).
@@ -50,6 +55,8 @@ struct PathFigures {
   /// measure (sharp corners weigh more than the same turn spread over many waypoints).
   double smoothness = 0.0;
   double min_tether_length = 0.0;  ///< [m].
+  /// Smallest tether length over straight outlet-UAV distance of the checked states.
+  double min_slack_ratio = 0.0;
   double max_tether_length = 0.0;  ///< [m].
   Clearances clearance;            ///< Minimum exact clearances [m].
   std::size_t violations = 0;      ///< Exact-check violations.

@@ -14,6 +14,8 @@
 #include "marsupial/maps/ugv_body.hpp"
 #include "marsupial/mission/mission.hpp"
 #include "marsupial/planner/feasibility.hpp"
+#include "marsupial/planner/robust_tether.hpp"
+#include "marsupial/planner/tether_load.hpp"
 
 namespace marsupial::planner {
 
@@ -30,12 +32,26 @@ struct VerifyOptions {
   double tether_spacing = 0.1;  ///< Catenary polyline points at most this far apart [m], > 0.
   /// A tether may rest on the ground at the UGV's height (the ground is no obstacle).
   bool ground_contact = true;
+  /// Robust lengths: each state's tether clearance is the smallest over the tracking tolerances
+  /// (the exact clearance of the planned polyline less TetherDisplacementBound), and its length
+  /// rule is RobustSlack >= 0; none: the planned state only (`marsupial verify --nominal`).
+  std::optional<TrackingTolerances> robust{};
+  /// Loads: the worst state over the tolerances (WorstTensionState) keeps its tension at the UAV
+  /// within max_tension and the thrust it asks within the loads' share of the thrust limit.
+  std::optional<double> max_tension{};
+  std::optional<UavLoadLimits> loads{};  ///< None: no thrust rule.
 };
 
 /// Kinds of violation.
-enum class ViolationKind { kUavClearance, kUgvClearance, kTetherClearance, kTetherTooShort };
+enum class ViolationKind {
+  kUavClearance,
+  kUgvClearance,
+  kTetherClearance,
+  kTetherTooShort,
+  kTetherLoad,  ///< Tension at the UAV or the thrust it asks beyond its limit.
+};
 
-/// "uav_clearance", "ugv_clearance", "tether_clearance", "tether_too_short".
+/// "uav_clearance", "ugv_clearance", "tether_clearance", "tether_too_short", "tether_load".
 const char* ToString(ViolationKind kind);
 
 /// A run of consecutive checked states breaking one rule, with its worst state.
@@ -43,16 +59,20 @@ struct Violation {
   ViolationKind kind = ViolationKind::kUavClearance;
   double first_waypoint = 0.0;  ///< Where the run starts, as waypoint index + fraction.
   double last_waypoint = 0.0;   ///< Where it ends.
-  double worst_value = 0.0;     ///< Clearance [m], or length minus straight distance [m].
-  double required = 0.0;        ///< Required clearance [m], or 0 for the length rule.
+  /// Clearance [m], length minus straight distance [m], or load limit minus load [N].
+  double worst_value = 0.0;
+  double required = 0.0;  ///< Required clearance [m], or 0 for the length rule.
   Eigen::Vector3d where = Eigen::Vector3d::Zero();  ///< Worst point [m].
   std::string reason;                               ///< One line saying what and where.
 };
 
 /// Result of a verification.
 struct VerifyReport {
-  Clearances minimum;              ///< Smallest exact clearances over all states [m].
-  double min_length_excess = 0.0;  ///< Smallest length minus straight distance [m].
+  Clearances minimum;  ///< Smallest exact clearances over all states [m].
+  /// Smallest length minus straight distance [m] (with robust lengths, the smallest RobustSlack).
+  double min_length_excess = 0.0;
+  /// Smallest tether length over straight outlet-UAV distance of the checked states.
+  double min_slack_ratio = 0.0;
   std::size_t states_checked = 0;
   std::vector<Violation> violations;
   bool ok() const { return violations.empty(); }
