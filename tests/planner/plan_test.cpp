@@ -131,6 +131,10 @@ Scenario WallScenario() {
   s.goal.p_WA = {2.5, 0.5, 3.0};
   s.planner.time_limit_s = 5.0;
   s.seed = 3;
+  // The wall is as high as the outlet: over the default tracking tolerances (the UAV 0.1 m along
+  // the chord and the length 0.05 m change the slack by 0.15 m) no tether length clears it by its
+  // clearance plus the sag it may gain, so these tests plan nominal lengths.
+  s.planner.robust_lengths = false;
   return s;
 }
 
