@@ -35,11 +35,13 @@ inline std::filesystem::path WriteWallScenario(const std::filesystem::path& path
                                                const std::string& goal,
                                                double time_limit_s = 20.0) {
   std::ofstream out(path);
+  // The wall is as high as the outlet: robust lengths leave no tether over it (docs/planner.md).
   out << "map: {path: " << map.string() << "}\n"
       << "workspace: {min: [-4, -3, 0], max: [4, 3, 5]}\n"
       << "start: {ugv_position: [-2.5, 0], ugv_yaw: 0}\n"
       << "goal: {uav_position: " << goal << "}\n"
-      << "planner: {stop_rule: iterations, iterations: 1500, time_limit: " << time_limit_s << "}\n"
+      << "planner: {stop_rule: iterations, iterations: 1500, robust_lengths: false, time_limit: "
+      << time_limit_s << "}\n"
       << "seed: 3\n";
   return path;
 }

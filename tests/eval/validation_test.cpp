@@ -302,7 +302,9 @@ Recording OneState(const Waypoint& s, const EvaluationSetup& setup) {
 TEST(ValidateRun, ClearancesAgreeWithVerifyOnTheSameStates) {
   const Scenario scenario = WallScenario();
   const EvaluationSetup setup = MakeEvaluationSetup(scenario, TimedMission());
-  const planner::VerifyOptions options = planner::MakeVerifyOptions(scenario);
+  // The verdict measures the flown states themselves: verify's nominal rule.
+  planner::VerifyOptions options = planner::MakeVerifyOptions(scenario);
+  options.robust.reset();
   std::mt19937_64 rng(14);
   std::uniform_real_distribution<double> ugv_x(0.2, 1.6), uav_x(0.6, 2.0), y(-1.0, 1.0),
       z(1.0, 2.8), yaw(-M_PI, M_PI), slack(1.01, 1.3);
