@@ -116,9 +116,9 @@ FeasibilityOptions MakeFeasibilityOptions(const RobotConfig& robot,
   options.uav_ground_clearance = robot.uav.radius + kUavGroundMargin;
   options.max_tension = tether.max_tension;
   options.uav_loads = UavLoadLimits{.mass = robot.uav.mass,
-                       .max_accel = robot.uav.max_accel,
-                       .thrust_headroom = robot.uav.thrust_headroom,
-                       .linear_density = tether.linear_density};
+                                    .max_accel = robot.uav.max_accel,
+                                    .thrust_headroom = robot.uav.thrust_headroom,
+                                    .linear_density = tether.linear_density};
   options.ugv_radius = robot.ugv.FootprintRadius();
   options.ugv_body = maps::UgvBody::Of(robot.ugv);
   options.p_GO = robot.winch.p_GO;

@@ -522,8 +522,7 @@ PlanResult Plan(const Scenario& scenario,
                       Format(options.tether_clearance) + " m from the obstacles to the UAV goal " +
                       Format(goal) + " pulls the UAV harder than tether.max_tension = " +
                       (options.max_tension ? Format(*options.max_tension) : std::string("-")) +
-                      " N or " +
-                      Format(options.uav_loads ? options.uav_loads->thrust_share : 1.0) +
+                      " N or " + Format(options.uav_loads ? options.uav_loads->thrust_share : 1.0) +
                       " of its thrust limit allows (over the tracking tolerances); none other "
                       "keeps the clearance");
   }
