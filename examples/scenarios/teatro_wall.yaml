@@ -12,3 +12,7 @@ goal:
   key: teatro_wall_pos_final_1
   tolerance: 0.2
 seed: 1
+# The wall stands about as high as the outlet: at the default tracking tolerances no tether
+# length clears it over the whole tolerance ball (docs/planner.md, "Robust lengths measured").
+planner:
+  robust_lengths: false

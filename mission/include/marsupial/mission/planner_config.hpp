@@ -54,7 +54,7 @@ struct PlannerConfig {
   double length_search_tolerance = 0.005;  ///< Precision of the tether length search [m], > 0.
   /// Plan tether lengths that keep the tether clearance, and the tether slack, for every state
   /// within the tracking tolerances below (docs/planner.md).
-  bool robust_lengths = false;
+  bool robust_lengths = true;
   double uav_tracking_tolerance = 0.1;      ///< UAV anywhere within this of its plan [m], >= 0.
   double length_tracking_tolerance = 0.05;  ///< Length within this of its plan [m], >= 0.
 
