@@ -53,3 +53,6 @@ marsupial_test(cli_bad_input_test
   DEPS marsupial::maps marsupial::mission
   LABEL unit)
 add_dependencies(cli_bad_input_test marsupial)
+# GCC 12 reports std::regex's internal std::function as maybe uninitialised under the sanitizers.
+target_compile_options(cli_bad_input_test PRIVATE
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
