@@ -53,18 +53,18 @@ TEST(TetherDisplacementBound, CoversASeededSweepOfDisplacedStates) {
     if (c % 3 == 0) s.ground_z = 0.0;
     const std::vector<double> bound = TetherDisplacementBound(s, tolerances, count);
     ASSERT_EQ(bound.size(), static_cast<std::size_t>(count));
+    const catenary::Catenary planned =
+        catenary::SolveCatenary({.p_WO = s.p_WO,
+                                 .p_WA = s.p_WA,
+                                 .length = s.length,
+                                 .weight_per_length = s.weight_per_length,
+                                 .ground_z = s.ground_z});
     for (int k = 0; k < 200; ++k) {
       const Displaced d = Displace(s, tolerances, k, rng);
       const catenary::Catenary shape =
           catenary::SolveCatenary({.p_WO = s.p_WO,
                                    .p_WA = d.p_WA,
                                    .length = d.length,
-                                   .weight_per_length = s.weight_per_length,
-                                   .ground_z = s.ground_z});
-      const catenary::Catenary planned =
-          catenary::SolveCatenary({.p_WO = s.p_WO,
-                                   .p_WA = s.p_WA,
-                                   .length = s.length,
                                    .weight_per_length = s.weight_per_length,
                                    .ground_z = s.ground_z});
       for (int i = 0; i < count; ++i) {
