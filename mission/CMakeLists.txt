@@ -21,6 +21,7 @@ marsupial_module(mission
     src/start_config.cpp
     src/tether_config.cpp
     src/time_law.cpp
+    src/watchdog_config.cpp
     src/yaml_document.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS yaml-cpp)

@@ -17,5 +17,6 @@ marsupial_module(sim
     src/simulation.cpp
     src/tether_physics.cpp
     src/ugv_contact.cpp
+    src/watchdogs.cpp
   PUBLIC_DEPS Eigen3::Eigen marsupial::catenary marsupial::mission marsupial::maps
   PRIVATE_DEPS PkgConfig::ODE fmt::fmt nlohmann_json::nlohmann_json)

@@ -267,6 +267,13 @@ std::optional<double> Ground::HeightAt(double x, double y) const {
   return cells[count - 1].height;
 }
 
+std::optional<double> Ground::LowestAt(double x, double y) const {
+  std::size_t count = 0;
+  const Cell* cells = FindColumn(x, y, &count);
+  if (cells == nullptr) return std::nullopt;
+  return cells[0].height;
+}
+
 std::optional<double> Ground::HeightBelow(double x, double y, double z) const {
   std::size_t count = 0;
   const Cell* cells = FindColumn(x, y, &count);

@@ -57,6 +57,8 @@ void SimConfig::Validate() const {
   RequirePositive("robot_rate", robot_rate_hz);
   RequirePositive("tether_rate", tether_rate_hz);
   RequirePositive("max_sim_time", max_sim_time_s);
+  RequirePositive("takeoff_timeout", takeoff_timeout_s);
+  detail::ValidatePart("watchdogs", watchdogs);
   detail::ValidatePart("gains", gains);
 }
 

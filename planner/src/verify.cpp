@@ -271,7 +271,9 @@ VerifyReport VerifyPath(const std::vector<Waypoint>& waypoints,
     const double longest = std::max((b.p_WG - a.p_WG).norm(), (b.p_WA - a.p_WA).norm());
     // The law stays inside the box of its segment's ends, so its path is at most sqrt(3) times
     // the chord.
-    const double reach = law ? std::sqrt(3.0) * longest : longest;
+    const double travel = law ? std::sqrt(3.0) * longest : longest;
+    // A pay-out or a reel-in moves the curve too: it is stepped like motion.
+    const double reach = std::max(travel, std::abs(b.tether_length - a.tether_length));
     const int steps = std::max(1, static_cast<int>(std::ceil(reach / options.step)));
     for (int k = 1; k <= steps; ++k) {
       const double t = static_cast<double>(k) / steps;

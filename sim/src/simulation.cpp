@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <thread>
 
@@ -19,6 +20,7 @@
 #include "contact_geometry.hpp"
 #include "tether_physics.hpp"
 #include "ugv_contact.hpp"
+#include "watchdogs.hpp"
 
 namespace marsupial::sim {
 namespace {
@@ -93,6 +95,13 @@ TrackingMode ResolveTracking(TrackingMode mode, const Mission& mission) {
   return mode;
 }
 
+// The box of the mission's UAV and UGV waypoints and the UAV's start [m].
+Box MissionBounds(const Mission& mission, const Eigen::Vector3d& p_WA_start) {
+  Box box = Box::Empty().Including(p_WA_start);
+  for (const Waypoint& w : mission.waypoints) box = box.Including(w.p_WA).Including(w.p_WG);
+  return box;
+}
+
 // Steps between recorded rows at `rate_hz` [Hz] with steps of `step_s` [s].
 long long RecordEvery(double rate_hz, double step_s) {
   return std::max(1LL, std::llround(1.0 / (rate_hz * step_s)));
@@ -134,6 +143,8 @@ struct Simulation::Impl {
   void ControlUav(double dt);
   void ReadState(double dt);
   void CheckDivergence();
+  std::string Watch();
+  double DepthBelowGround(const Eigen::Vector3d& p) const;
   void Track();
   void TrackLaw();
   void JudgeWaypoints(bool final);
@@ -233,6 +244,11 @@ struct Simulation::Impl {
   Episode tether_contact;
   Episode ground_gap;
   std::vector<EventRow> events;
+
+  std::optional<Watchdogs> watchdogs;
+  std::optional<double> takeoff_began;
+  std::vector<TetherJointState> joint_states;
+  std::vector<Eigen::Vector3d> p_W_joints;
 };
 
 Simulation::Impl::Impl(const Model& m, const Mission& mission_in, SimulationOptions opts)
@@ -387,6 +403,10 @@ Simulation::Impl::Impl(const Model& m, const Mission& mission_in, SimulationOpti
   ugv_command.speed = model.robot.ugv.cruise_speed;
   ugv_command.p_WG = ugv.p_WG.head<2>();
   ugv_command.yaw = ugv.yaw;
+  watchdogs.emplace(
+      model.sim,
+      model.world != nullptr ? model.world->workspace : MissionBounds(mission, uav.p_WA),
+      [this](const Eigen::Vector3d& p) { return DepthBelowGround(p); });
   Emit(SimEvent::kStart, 0, initial_length, on_platform ? "uav on the platform" : "uav airborne");
 }
 
@@ -606,6 +626,7 @@ void Simulation::Impl::CheckDivergence() {
     why = s.str();
   } else if (steps % kDivergencePollSteps == 0) {
     why = tether->Divergence();
+    if (why.empty()) why = Watch();
   }
   if (!why.empty()) {
     std::ostringstream s;
@@ -614,18 +635,43 @@ void Simulation::Impl::CheckDivergence() {
   }
 }
 
+std::string Simulation::Impl::Watch() {
+  tether->HangingJoints(&joint_states);
+  p_W_joints.clear();
+  for (const TetherJointState& j : joint_states) p_W_joints.push_back(j.p_W);
+  WatchdogState state;
+  state.t = t;
+  state.takeoff_began_s = takeoff_began;
+  state.p_WA = uav.p_WA;
+  state.p_WG = ugv.p_WG;
+  state.uav_target = uav_command.p_WA;
+  state.ugv_target = Eigen::Vector3d(ugv_command.p_WG.x(), ugv_command.p_WG.y(), 0.0);
+  state.p_W_joints = &p_W_joints;
+  return watchdogs->Check(state);
+}
+
+// Flat worlds: below z = 0; map worlds: below the column's lowest surface, where it has one.
+double Simulation::Impl::DepthBelowGround(const Eigen::Vector3d& p) const {
+  constexpr double kAbove = -std::numeric_limits<double>::infinity();
+  if (model.world == nullptr) return model.ground_plane ? -p.z() : kAbove;
+  const std::optional<double> lowest = model.world->ground.LowestAt(p.x(), p.y());
+  return lowest ? *lowest - p.z() : kAbove;
+}
+
 void Simulation::Impl::Track() {
   const int n = static_cast<int>(mission.waypoints.size());
   if (phase == Phase::kOnPlatform) {
     dJointDestroy(landed);
     landed = nullptr;
     phase = Phase::kTakeoff;
+    takeoff_began = t;
     Emit(SimEvent::kTakeoff, wp, 0.0);
     return;
   }
   if (phase == Phase::kTakeoff) {
     if ((uav.p_WA - uav_command.p_WA).norm() <= model.sim.uav_tolerance) {
       phase = Phase::kTracking;
+      takeoff_began.reset();
       Emit(SimEvent::kAirborne, wp, uav.p_WA.z());
       wp_start = t;
     }

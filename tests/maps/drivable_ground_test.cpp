@@ -59,6 +59,8 @@ TEST(Ground, TraversabilityMapKeepsEveryLevel) {
   EXPECT_NEAR(*ground.HeightBelow(0.55, 0.05, 1.95), 2.0, 1e-6);
   EXPECT_NEAR(*ground.HeightAt(-0.55, 0.05), 0.0, 1e-6);
   EXPECT_FALSE(ground.HeightBelow(0.55, 0.05, -1.0).has_value());
+  EXPECT_NEAR(*ground.LowestAt(0.55, 0.05), 0.0, 1e-6);
+  EXPECT_FALSE(ground.LowestAt(5.0, 5.0).has_value());
   EXPECT_EQ(ground.cell_count(), 30u);  // 20 floor cells, 10 deck cells
 }
 

@@ -47,6 +47,27 @@ TEST(VerifyPath, FindsTheUgvAndUavTooCloseToTheWall) {
   EXPECT_NEAR(bad.violations.back().last_waypoint, 2.0, 1e-9);
 }
 
+TEST(VerifyPath, APayOutOnlySegmentIsCheckedBetweenItsEnds) {
+  // A bar across the vertical plane of a 4 m span, 0.7 m under the outlet's height: the tether
+  // hangs above it at 4.1 m and below it at 4.8 m, so it sweeps through it in between.
+  std::vector<Eigen::Vector3d> bar;
+  for (double x = 1.925; x < 2.1; x += 0.05)
+    for (double y = -0.975; y < 1.0; y += 0.05) bar.emplace_back(x, y, 0.525);
+  const maps::OccupancyMap map = maps::OccupancyMap::FromVoxels(0.05, bar);
+  const Waypoint short_end{Eigen::Vector3d::Zero(), 0.0, Eigen::Vector3d(4, 0, 1.25), 4.1};
+  Waypoint long_end = short_end;
+  long_end.tether_length = 4.8;
+  const VerifyReport ends = VerifyPath({short_end, short_end, long_end, long_end}, map, {});
+  ASSERT_TRUE(VerifyPath({short_end}, map, {}).ok());
+  ASSERT_TRUE(VerifyPath({long_end}, map, {}).ok());
+  ASSERT_FALSE(ends.ok());
+  EXPECT_EQ(ends.violations.front().kind, ViolationKind::kTetherClearance);
+  EXPECT_GT(ends.violations.front().first_waypoint, 1.0);
+  EXPECT_LT(ends.violations.front().last_waypoint, 2.0);
+  // At most 0.05 m of length between states: 14 steps over the 0.7 m.
+  EXPECT_GE(ends.states_checked, 1 + 1 + 14 + 1);
+}
+
 TEST(VerifyPath, TimedWaypointsAreCheckedAlongTheirTimeLaw) {
   const maps::OccupancyMap map = WallAndBeam();
   std::vector<Waypoint> timed = Path();

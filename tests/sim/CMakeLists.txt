@@ -66,3 +66,9 @@ foreach(part IN ITEMS paper_ode paper_exact theatre_ode theatre_exact)
     ENVIRONMENT MARSUPIAL_SHORT_MISSIONS=1
     SKIP_REGULAR_EXPRESSION "${MARSUPIAL_GTEST_SKIPPED}")
 endforeach()
+
+marsupial_test(sim_watchdogs_test
+  SOURCES watchdogs_test.cpp
+  DEPS marsupial::sim
+  LABEL unit)
+target_include_directories(sim_watchdogs_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)

@@ -42,6 +42,8 @@ class Ground {
 
   /// The highest surface at (x, y) [m], or nullopt where there is none.
   std::optional<double> HeightAt(double x, double y) const;
+  /// The lowest surface at (x, y) [m], or nullopt where there is none.
+  std::optional<double> LowestAt(double x, double y) const;
   /// The highest surface at (x, y) no higher than z + max_step [m] (the level a UGV at height z
   /// stands on), or nullopt.
   std::optional<double> HeightBelow(double x, double y, double z) const;

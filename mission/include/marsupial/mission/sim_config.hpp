@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "marsupial/mission/enum_names.hpp"
+#include "marsupial/mission/watchdog_config.hpp"
 
 namespace marsupial {
 
@@ -166,7 +167,10 @@ struct SimConfig {
   double tether_rate_hz = 5.0;      ///< Recorded tether shapes per second [Hz], > 0.
   bool realtime = false;            ///< Pace the run to the wall clock.
   double max_sim_time_s = 14400.0;  ///< The run stops (timed out) at this simulated time [s], > 0.
-  ControllerGains gains{};          ///< Controller gains.
+  /// The UAV must be airborne this long after take-off began, or the run diverges [s], > 0.
+  double takeoff_timeout_s = 30.0;
+  WatchdogConfig watchdogs{};  ///< What ends a run as diverged.
+  ControllerGains gains{};     ///< Controller gains.
 
   /// Throws InputError naming the first field that breaks its rule.
   void Validate() const;
@@ -194,6 +198,8 @@ void VisitFields(SimConfig& c, V&& v) {
   v("tether_rate", c.tether_rate_hz);
   v("realtime", c.realtime);
   v("max_sim_time", c.max_sim_time_s);
+  v("takeoff_timeout", c.takeoff_timeout_s);
+  v("watchdogs", c.watchdogs);
   v("gains", c.gains);
 }
 

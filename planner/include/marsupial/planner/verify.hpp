@@ -28,7 +28,8 @@ struct VerifyOptions {
   maps::UgvBody ugv_body{};       ///< The checked UGV body.
   Eigen::Vector3d p_GO = Eigen::Vector3d(0.0, 0.0, 1.25);  ///< Outlet in the UGV frame [m].
   double weight_per_length = 0.654;                        ///< [N/m].
-  double step = 0.05;           ///< States interpolated at most this far apart [m], > 0.
+  /// States interpolated at most this far apart in UGV or UAV motion and in tether length [m], > 0.
+  double step = 0.05;
   double tether_spacing = 0.1;  ///< Catenary polyline points at most this far apart [m], > 0.
   /// A tether may rest on the ground at the UGV's height (the ground is no obstacle).
   bool ground_contact = true;
@@ -78,17 +79,17 @@ struct VerifyReport {
   bool ok() const { return violations.empty(); }
 };
 
-/// Checks every waypoint and states interpolated every options.step (positions and tether length
-/// linearly), each with its catenary, against the exact occupied voxel cubes of `obstacles`
-/// (the UGV body as its upright box at the waypoint's heading, against the voxels whose top is
-/// above its pose point's height: the floor it stands on and the layers under it are no
-/// obstacle, as in FeasibilityChecker::UgvClearance), and every tether length against
-/// the straight outlet-to-UAV distance. Clearances are searched up to 0.8 m. A distance field of
-/// the same obstacles, when given, only saves time: its exact node distances bound the true ones,
-/// so states it proves farther than the smallest clearance so far are not searched; the report is
-/// the same. When every waypoint has a time, the states between waypoints are the mission's time
-/// law (TimeLaw) at evenly spaced times, else straight segments. Precondition: waypoints not
-/// empty; timed waypoints make a TimeLaw.
+/// Checks every waypoint and states interpolated every options.step of motion or of tether-length
+/// change, whichever needs more (positions and tether length linearly), each with its catenary,
+/// against the exact occupied voxel cubes of `obstacles` (the UGV body as its upright box at the
+/// waypoint's heading, against the voxels whose top is above its pose point's height: the floor it
+/// stands on and the layers under it are no obstacle, as in FeasibilityChecker::UgvClearance), and
+/// every tether length against the straight outlet-to-UAV distance. Clearances are searched up to
+/// 0.8 m. A distance field of the same obstacles, when given, only saves time: its exact node
+/// distances bound the true ones, so states it proves farther than the smallest clearance so far
+/// are not searched; the report is the same. When every waypoint has a time, the states between
+/// waypoints are the mission's time law (TimeLaw) at evenly spaced times, else straight segments.
+/// Precondition: waypoints not empty; timed waypoints make a TimeLaw.
 VerifyReport VerifyPath(const std::vector<Waypoint>& waypoints,
                         const maps::OccupancyMap& obstacles,
                         const VerifyOptions& options,
