@@ -124,6 +124,23 @@ struct CampaignFlags {
   std::string output;
 };
 
+// Writes the campaign's rows to `json_path` when given, its folder created when missing; a
+// campaign stopped by a signal says so on stderr and exits with the signal's status.
+ExitCode FinishCampaign(const std::string& json_path, const nlohmann::json& rows) {
+  if (!json_path.empty()) {
+    const std::filesystem::path json = json_path;
+    if (json.has_parent_path()) CreateOutputFolder("--json", json.parent_path());
+    WriteFileAtomically(json, rows.dump(1) + "\n");
+  }
+  if (!StopRequested()) return ExitCode::kSuccess;
+  const auto stopped = std::count_if(rows.begin(), rows.end(), [](const nlohmann::json& row) {
+    return row.at("status") == "interrupted";
+  });
+  std::cerr << fmt::format("marsupial plan-campaign: interrupted after {} whole queries\n",
+                           rows.size() - static_cast<std::size_t>(stopped));
+  return StopExitCode();
+}
+
 ExitCode RunCampaign(const CampaignFlags& flags) {
   const std::filesystem::path data = flags.data;
   const double time_limit = ParseFinite("--time-limit", flags.time_limit);
@@ -217,17 +234,17 @@ ExitCode RunCampaign(const CampaignFlags& flags) {
     int violations = 0;
     std::vector<std::string> refusals;
     for (auto& [query, scenario] : m.queries) {
-      if (StopRequested()) break;
+      // A signal before a query's search stops it at once: its row says `interrupted`.
       const planner::PlanResult r =
           planner::Plan(scenario, world, {.should_stop = [] { return StopRequested(); }});
-      if (r.status == planner::PlanStatus::kInterrupted) break;
-      // A path that the planner found but the exact check rejected.
-      if (r.status == planner::PlanStatus::kVerificationFailed) ++violations;
       nlohmann::json row =
           nlohmann::json::parse(eval::FormatPlanJson(scenario, r, world_s, eval::CurrentBuild()));
       row["map"] = m.name;
       row["query"] = query;
       all.push_back(row);
+      if (r.status == planner::PlanStatus::kInterrupted) break;
+      // A path that the planner found but the exact check rejected.
+      if (r.status == planner::PlanStatus::kVerificationFailed) ++violations;
       if (r.status == planner::PlanStatus::kSolved) {
         ++solved;
         first.push_back(r.time_to_first_solution_s);
@@ -279,9 +296,9 @@ ExitCode RunCampaign(const CampaignFlags& flags) {
         world_s);
     for (const std::string& line : refusals) std::cout << "    " << line << "\n";
     std::cout.flush();
+    if (StopRequested()) break;
   }
-  if (!flags.output.empty()) WriteFileAtomically(flags.output, all.dump(1) + "\n");
-  return ExitCode::kSuccess;
+  return FinishCampaign(flags.output, all);
 }
 
 }  // namespace
