@@ -56,3 +56,10 @@ add_dependencies(cli_bad_input_test marsupial)
 # GCC 12 reports std::regex's internal std::function as maybe uninitialised under the sanitizers.
 target_compile_options(cli_bad_input_test PRIVATE
   $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+
+# About 40 s: eight runs of the real binary, each signalled mid-work.
+marsupial_test(cli_signal_test
+  SOURCES signal_test.cpp
+  DEPS marsupial::mission nlohmann_json::nlohmann_json Eigen3::Eigen
+  LABEL long)
+add_dependencies(cli_signal_test marsupial)
