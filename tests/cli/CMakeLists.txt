@@ -29,6 +29,7 @@ marsupial_test(cli_run_command_test
   DEPS nlohmann_json::nlohmann_json
   LABEL unit)
 add_dependencies(cli_run_command_test marsupial)
+target_include_directories(cli_run_command_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/pipeline)
 
 marsupial_test(cli_plan_command_test
   SOURCES plan_command_test.cpp

@@ -1,13 +1,15 @@
-// Tests of `marsupial run`: a whole run on flat ground, progress on a terminal only, a refused
-// plan, and bad input.
+// Tests of `marsupial run`: a whole run on flat ground, the same run folder from two processes,
+// progress on a terminal only, a refused plan, and bad input.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "run_folder_diff.hpp"
 #include "run_marsupial.hpp"
 
 namespace {
@@ -101,6 +103,34 @@ TEST(RunCommand, ARunThatIsNotValidatedPrintsItsReasonsAndExitsOne) {
   EXPECT_EQ(reason.rfind("UAV tracking error up to ", 0), 0u) << reason;
   EXPECT_NE(run.out.find("not validated ("), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("  " + reason), std::string::npos) << run.out;
+}
+
+// Runs `marsupial run` into the same folder each time, then moves the folder to `kept`: the
+// folders differ only in what the runs wrote.
+void RunInto(const std::string& arguments, const std::filesystem::path& kept) {
+  const auto dir = Scratch() / "same_folder";
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(kept);
+  const ProcessResult run = RunMarsupial("run " + arguments + " -o " + dir.string(), true);
+  ASSERT_EQ(run.status, 0) << run.out;
+  std::filesystem::rename(dir, kept);
+}
+
+TEST(RunCommand, SameScenarioAndSeedWriteTheSameRunFolderInTwoProcesses) {
+  const std::string scenario =
+      FlatScenario("twice",
+                   "[1.2, 0.3, 1.8]",
+                   "{uav_tracking_limit: 5, ugv_tracking_limit: 5, length_tracking_limit: 5}")
+          .string();
+  for (const std::string backend : {"exact", "ode"}) {
+    const auto a = Scratch() / ("twice_" + backend + "_a");
+    const auto b = Scratch() / ("twice_" + backend + "_b");
+    RunInto(scenario + " --backend " + backend, a);
+    RunInto(scenario + " --backend " + backend, b);
+    const std::vector<std::string> differences = marsupial::testing::RunFolderDifferences(a, b);
+    EXPECT_TRUE(differences.empty()) << backend << ": " << ::testing::PrintToString(differences);
+    EXPECT_EQ(ReadJson(a / "summary.json").at("backend"), backend);
+  }
 }
 
 // Runs the built executable with stdout and stderr on a pseudo-terminal (util-linux `script`).
