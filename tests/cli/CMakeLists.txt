@@ -23,6 +23,7 @@ marsupial_test(cli_simulate_command_test
   DEPS marsupial::mission nlohmann_json::nlohmann_json Eigen3::Eigen
   LABEL unit)
 add_dependencies(cli_simulate_command_test marsupial)
+target_include_directories(cli_simulate_command_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/pipeline)
 
 marsupial_test(cli_run_command_test
   SOURCES run_command_test.cpp

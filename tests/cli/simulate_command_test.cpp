@@ -1,5 +1,5 @@
 // Tests of `marsupial simulate` with live commands: JSON lines piped into the process on stdin
-// and written into a named pipe while the run goes on.
+// and written into a named pipe while the run goes on; the same run folder from two processes.
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -16,6 +16,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "run_folder_diff.hpp"
 #include "run_marsupial.hpp"
 #include "uav_mission.hpp"
 
@@ -207,6 +208,25 @@ TEST(SimulateCommand, FliesOnlyTheFirstWaypointsWhenAsked) {
   EXPECT_NE(bad.out.find("--waypoints = -2: must be a whole number >= 0"), std::string::npos)
       << bad.out;
   EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
+}
+
+TEST(SimulateCommand, SameMissionWritesTheSameRunFolderInTwoProcesses) {
+  const auto dir = Scratch("cli_simulate_twice");
+  const auto mission =
+      marsupial::testing::WriteUavMission(dir / "one.yaml", {{{0.3, 0.0, 1.9}, 1.0}});
+  for (const std::string backend : {"exact", "ode"}) {
+    // Into the same folder each time, then moved aside: only what the runs wrote can differ.
+    for (const char* copy : {"_a", "_b"}) {
+      const ProcessResult run = RunMarsupial("simulate " + mission.string() + " --backend " +
+                                                 backend + " -o " + (dir / "run").string(),
+                                             true);
+      ASSERT_EQ(run.status, 0) << run.out;
+      std::filesystem::rename(dir / "run", dir / (backend + copy));
+    }
+    const std::vector<std::string> differences =
+        marsupial::testing::RunFolderDifferences(dir / (backend + "_a"), dir / (backend + "_b"));
+    EXPECT_TRUE(differences.empty()) << backend << ": " << ::testing::PrintToString(differences);
+  }
 }
 
 }  // namespace
