@@ -23,12 +23,14 @@ marsupial_test(cli_simulate_command_test
   DEPS marsupial::mission nlohmann_json::nlohmann_json Eigen3::Eigen
   LABEL unit)
 add_dependencies(cli_simulate_command_test marsupial)
+target_include_directories(cli_simulate_command_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/pipeline)
 
 marsupial_test(cli_run_command_test
   SOURCES run_command_test.cpp
   DEPS nlohmann_json::nlohmann_json
   LABEL unit)
 add_dependencies(cli_run_command_test marsupial)
+target_include_directories(cli_run_command_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/pipeline)
 
 marsupial_test(cli_plan_command_test
   SOURCES plan_command_test.cpp
