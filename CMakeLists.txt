@@ -39,6 +39,7 @@ if(MARSUPIAL_BUILD_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+include(GNUInstallDirs)
 include(cmake/marsupial.cmake)
 
 get_filename_component(marsupial_default_data_dir ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
@@ -53,6 +54,8 @@ foreach(module catenary mission maps planner sim eval pipeline cli)
     add_subdirectory(${module})
   endif()
 endforeach()
+
+include(cmake/package.cmake)
 
 if(MARSUPIAL_BUILD_TESTS)
   enable_testing()

@@ -13,9 +13,19 @@ function(marsupial_module name)
   cmake_parse_arguments(arg "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(marsupial_${name} ${arg_SOURCES})
   add_library(marsupial::${name} ALIAS marsupial_${name})
-  target_include_directories(marsupial_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  # Position-independent, so that an extension module (python/) can link the static libraries.
+  set_target_properties(marsupial_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON
+                                                     EXPORT_NAME ${name})
+  target_include_directories(marsupial_${name}
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(marsupial_${name} PUBLIC ${arg_PUBLIC_DEPS} PRIVATE ${arg_PRIVATE_DEPS})
   marsupial_warnings(marsupial_${name})
+  install(TARGETS marsupial_${name} EXPORT marsupialTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+          COMPONENT development)
 endfunction()
 
 # GoogleTest's summary when some tests were skipped and none failed (a failure's list follows the

@@ -38,9 +38,9 @@ marsupial_module(eval_files
   PUBLIC_DEPS marsupial::mission Eigen3::Eigen
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 target_include_directories(marsupial_eval_files
-  PUBLIC $<TARGET_PROPERTY:marsupial_sim,INTERFACE_INCLUDE_DIRECTORIES>
-         $<TARGET_PROPERTY:marsupial_maps,INTERFACE_INCLUDE_DIRECTORIES>
-         $<TARGET_PROPERTY:marsupial_catenary,INTERFACE_INCLUDE_DIRECTORIES>)
+  PUBLIC $<BUILD_INTERFACE:$<TARGET_PROPERTY:marsupial_sim,INTERFACE_INCLUDE_DIRECTORIES>>
+         $<BUILD_INTERFACE:$<TARGET_PROPERTY:marsupial_maps,INTERFACE_INCLUDE_DIRECTORIES>>
+         $<BUILD_INTERFACE:$<TARGET_PROPERTY:marsupial_catenary,INTERFACE_INCLUDE_DIRECTORIES>>)
 
 marsupial_module(eval
   SOURCES
