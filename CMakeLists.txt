@@ -16,6 +16,8 @@ endif()
 option(MARSUPIAL_BUILD_TESTS "Build the tests" ${marsupial_is_top_level})
 option(MARSUPIAL_BUILD_BENCH "Build the benchmarks" ${marsupial_is_top_level})
 option(MARSUPIAL_BUILD_EXAMPLES "Build the examples" ${marsupial_is_top_level})
+option(MARSUPIAL_BUILD_PYTHON "Build the Python module (pybind11, Debian's /usr/bin/python3)"
+       ${marsupial_is_top_level})
 option(MARSUPIAL_WERROR "Treat warnings as errors" OFF)
 option(MARSUPIAL_BUILD_FUZZ "Build the libFuzzer targets of the file readers (clang)" OFF)
 set(MARSUPIAL_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
@@ -55,6 +57,9 @@ foreach(module catenary mission maps planner sim eval pipeline cli)
   endif()
 endforeach()
 
+if(MARSUPIAL_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 include(cmake/package.cmake)
 
 if(MARSUPIAL_BUILD_TESTS)
