@@ -1,5 +1,6 @@
 // marsupial.catenary.solve: SolveCatenary over arrays of problems.
 #include <cmath>
+#include <cstdint>
 #include <string_view>
 #include <vector>
 
@@ -17,7 +18,7 @@ namespace {
 
 /// The solved tethers of one call, one row per problem.
 struct CatenarySolution {
-  py::array status;
+  py::array_t<std::uint8_t> status_code;  ///< CatenaryStatus per row; names on request.
   py::array_t<double> a;
   py::array_t<double> sag;
   py::array_t<double> lowest_point;
@@ -29,22 +30,18 @@ struct CatenarySolution {
 };
 
 // Rows are checked before solving: SolveCatenary needs finite points, length > 0, weight > 0.
-void CheckRow(const Points& p_from,
-              const Points& p_to,
-              const Column& length,
-              const Column& weight,
-              std::size_t i) {
-  const std::size_t from_row = p_from.count == 1 ? 0 : i;
-  const std::size_t to_row = p_to.count == 1 ? 0 : i;
+void CheckRow(const catenary::CatenaryProblem& problem, std::size_t i) {
+  const bool lengths_ok = problem.length > 0.0 && std::isfinite(problem.length) &&
+                          problem.weight_per_length > 0.0 &&
+                          std::isfinite(problem.weight_per_length);
+  if (problem.p_WO.allFinite() && problem.p_WA.allFinite() && lengths_ok) return;
   const std::string row = "[" + std::to_string(i) + "]";
-  if (!p_from[from_row].allFinite()) throw InputError("p_from" + row, "", "must be finite");
-  if (!p_to[to_row].allFinite()) throw InputError("p_to" + row, "", "must be finite");
-  if (!(length[i] > 0.0 && std::isfinite(length[i]))) {
-    throw InputError("length" + row, NumberText(length[i]), "must be finite and > 0");
+  if (!problem.p_WO.allFinite()) throw InputError("p_from" + row, "", "must be finite");
+  if (!problem.p_WA.allFinite()) throw InputError("p_to" + row, "", "must be finite");
+  if (!(problem.length > 0.0 && std::isfinite(problem.length))) {
+    throw InputError("length" + row, NumberText(problem.length), "must be finite and > 0");
   }
-  if (!(weight[i] > 0.0 && std::isfinite(weight[i]))) {
-    throw InputError("weight" + row, NumberText(weight[i]), "must be finite and > 0");
-  }
+  throw InputError("weight" + row, NumberText(problem.weight_per_length), "must be finite and > 0");
 }
 
 CatenarySolution Solve(const py::object& p_from_in,
@@ -78,7 +75,8 @@ CatenarySolution Solve(const py::object& p_from_in,
   out.lying_length = NewArray(n);
   py::array_t<double> points =
       samples > 0 ? NewArray(n, static_cast<std::size_t>(samples), 3) : py::array_t<double>();
-  std::vector<std::string_view> status(n);
+  out.status_code = py::array_t<std::uint8_t>({static_cast<py::ssize_t>(n)});
+  std::uint8_t* status = out.status_code.mutable_data();
   double* a = out.a.mutable_data();
   double* sag = out.sag.mutable_data();
   double* lowest = out.lowest_point.mutable_data();
@@ -90,14 +88,14 @@ CatenarySolution Solve(const py::object& p_from_in,
   {
     py::gil_scoped_release release;
     for (std::size_t i = 0; i < n; ++i) {
-      CheckRow(p_from, p_to, length, weight, i);
       catenary::CatenaryProblem problem{.p_WO = p_from[p_from.count == 1 ? 0 : i],
                                         .p_WA = p_to[p_to.count == 1 ? 0 : i],
                                         .length = length[i],
                                         .weight_per_length = weight[i]};
+      CheckRow(problem, i);
       if (!std::isnan(ground[i])) problem.ground_z = ground[i];
       const catenary::Catenary c = catenary::SolveCatenary(problem);
-      status[i] = catenary::ToString(c.status);
+      status[i] = static_cast<std::uint8_t>(c.status);
       a[i] = c.a;
       sag[i] = c.sag;
       lowest[3 * i] = c.lowest_point.x();
@@ -118,9 +116,18 @@ CatenarySolution Solve(const py::object& p_from_in,
       }
     }
   }
-  out.status = NewStringArray(status, 14);
   if (samples > 0) out.points = points;
   return out;
+}
+
+// The status names of the rows, as a numpy str array.
+py::array StatusNames(const CatenarySolution& solution) {
+  const std::uint8_t* code = solution.status_code.data();
+  std::vector<std::string_view> names(static_cast<std::size_t>(solution.status_code.size()));
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    names[i] = catenary::ToString(static_cast<catenary::CatenaryStatus>(code[i]));
+  }
+  return NewStringArray(names, 14);
 }
 
 }  // namespace
@@ -129,9 +136,8 @@ void BindCatenary(py::module_& m) {
   py::module_ c = m.def_submodule("catenary", "The analytic catenary, vectorised over problems.");
   py::class_<CatenarySolution>(
       c, "Solution", "Solved tethers, one row per problem; lengths [m], tensions [N].")
-      .def_readonly("status",
-                    &CatenarySolution::status,
-                    "(N,) str: 'slack', 'taut', 'vertical' or 'touches_ground'.")
+      .def_property_readonly(
+          "status", &StatusNames, "(N,) str: 'slack', 'taut', 'vertical' or 'touches_ground'.")
       .def_readonly("a",
                     &CatenarySolution::a,
                     "(N,) catenary parameter H / w [m]; inf when taut, 0 when vertical.")
