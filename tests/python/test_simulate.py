@@ -64,3 +64,14 @@ def test_run_writes_a_run_folder_and_returns_its_metrics(
     metrics = marsupial.run(quick, tmp_path / "run", world)
     assert metrics == json.loads((tmp_path / "run/metrics.json").read_text())
     assert (tmp_path / "run/plan.json").is_file() and (tmp_path / "run/report.html").is_file()
+
+
+def test_a_mission_file_flies_in_the_given_scenario(
+    solved_plan: marsupial.Plan, tmp_path: Path
+) -> None:
+    solved_plan.save(tmp_path)
+    run = marsupial.simulate(tmp_path / "plan.yaml", solved_plan.scenario, max_sim_time=1.0)
+    assert run.status == "timed_out" and run.summary["targets_total"] == len(solved_plan.times)
+    np.testing.assert_allclose(run.ugv["p"][0, :2], solved_plan.ugv[0, :2], atol=0.05)
+    with pytest.raises(marsupial.InputError, match="missing.yaml"):
+        marsupial.simulate(tmp_path / "missing.yaml")
