@@ -18,6 +18,17 @@ add_test(NAME python_stubtest_test
 set_tests_properties(python_stubtest_test PROPERTIES LABELS unit TIMEOUT 300
                                                      ENVIRONMENT "${python_env}")
 
+# The example and these tests type-check against the stubs.
+add_test(NAME python_mypy_test
+         COMMAND ${Python3_EXECUTABLE} -m mypy --strict --config-file ${CMAKE_CURRENT_SOURCE_DIR}/mypy.ini
+                 ${PROJECT_SOURCE_DIR}/examples/python/plan_fly_plot.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/conftest.py ${CMAKE_CURRENT_SOURCE_DIR}/test_catenary.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_world.py ${CMAKE_CURRENT_SOURCE_DIR}/test_scenario.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_plan.py ${CMAKE_CURRENT_SOURCE_DIR}/test_simulate.py
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(python_mypy_test PROPERTIES LABELS unit TIMEOUT 300
+                     ENVIRONMENT "${python_env};MYPYPATH=${PROJECT_BINARY_DIR}/python")
+
 # examples/python: plans, flies and plots a run; the figure must be written.
 set(figure ${CMAKE_CURRENT_BINARY_DIR}/plan_fly_plot.png)
 add_test(NAME python_example_test

@@ -2,13 +2,16 @@
 
 import numpy as np
 import pytest
+from numpy.typing import NDArray
 
 import marsupial
 from marsupial import catenary
 from conftest import python_calls
 
 
-def symmetric_parameter(half_span: np.ndarray, length: np.ndarray) -> np.ndarray:
+def symmetric_parameter(
+    half_span: NDArray[np.float64], length: NDArray[np.float64]
+) -> NDArray[np.float64]:
     """a with 2 a sinh(h / a) = L for ends at one height, by bisection over arrays."""
     lo = np.full_like(half_span, 1e-6)
     hi = np.full_like(half_span, 1e6)
@@ -17,7 +20,8 @@ def symmetric_parameter(half_span: np.ndarray, length: np.ndarray) -> np.ndarray
         too_long = 2.0 * mid * np.sinh(half_span / mid) > length
         lo = np.where(too_long, mid, lo)
         hi = np.where(too_long, hi, mid)
-    return np.sqrt(lo * hi)
+    a: NDArray[np.float64] = np.sqrt(lo * hi)
+    return a
 
 
 def test_symmetric_spans_match_the_closed_form_sag_and_tensions() -> None:
