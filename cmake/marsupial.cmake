@@ -13,9 +13,11 @@ function(marsupial_module name)
   cmake_parse_arguments(arg "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(marsupial_${name} ${arg_SOURCES})
   add_library(marsupial::${name} ALIAS marsupial_${name})
-  # Position-independent, so that an extension module (python/) can link the static libraries.
-  set_target_properties(marsupial_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON
-                                                     EXPORT_NAME ${name})
+  # Position-independent wherever the Python module is built (every preset but asan and fuzz), so
+  # that an extension module can link the static libraries.
+  set_target_properties(marsupial_${name} PROPERTIES
+    POSITION_INDEPENDENT_CODE ${MARSUPIAL_BUILD_PYTHON}
+    EXPORT_NAME ${name})
   target_include_directories(marsupial_${name}
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
