@@ -47,8 +47,9 @@ set(MARSUPIAL_SHARED_DATA_DIR ${marsupial_default_data_dir} CACHE PATH
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-# Modules, bottom to top: catenary, mission -> maps -> planner, sim -> eval -> pipeline -> cli.
-foreach(module catenary mission maps planner sim eval pipeline cli)
+# Modules, bottom to top: catenary, mission -> maps -> planner, sim -> eval -> pipeline -> campaign
+# -> cli.
+foreach(module catenary mission maps planner sim eval pipeline campaign cli)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -5,6 +5,7 @@ find_package(fmt REQUIRED)
 # The subcommands as a library, so tests can call them in-process.
 marsupial_module(cli
   SOURCES
+    src/campaign_command.cpp
     src/catenary_command.cpp
     src/command.cpp
     src/evaluate_command.cpp
@@ -16,6 +17,7 @@ marsupial_module(cli
     src/verify_command.cpp
   PUBLIC_DEPS CLI11::CLI11 marsupial::mission marsupial::catenary marsupial::maps marsupial::sim
     marsupial::planner marsupial::eval marsupial::pipeline
+    marsupial::campaign
   PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(marsupial src/main.cpp)

@@ -1,5 +1,5 @@
 find_package(GTest REQUIRED)
-foreach(module catenary mission maps planner sim eval pipeline cli)
+foreach(module catenary mission maps planner sim eval pipeline campaign cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND TARGET marsupial_${module})
     add_subdirectory(${module})
   endif()

@@ -57,6 +57,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   marsupial::cli::AddSimulateCommand(app, status);
   marsupial::cli::AddPlanCommand(app, status);
   marsupial::cli::AddPlanCampaignCommand(app, status);
+  marsupial::cli::AddCampaignCommand(app, status);
   marsupial::cli::AddVerifyCommand(app, status);
   marsupial::cli::AddRunCommand(app, status);
   marsupial::cli::AddEvaluateCommand(app, status);

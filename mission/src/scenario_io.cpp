@@ -2,6 +2,8 @@
 #include "marsupial/mission/scenario_io.hpp"
 
 #include <algorithm>
+#include <string>
+#include <vector>
 
 #include "marsupial/mission/atomic_file.hpp"
 #include "marsupial/mission/input_error.hpp"
@@ -117,6 +119,30 @@ std::string FormatScenario(const Scenario& scenario) {
   detail::YamlWriter(out).WriteStruct(scenario);
   return "# marsupial scenario, fully resolved (schema: docs/scenario.md)\n" +
          std::string(out.c_str()) + "\n";
+}
+
+void SetScenarioField(Scenario& scenario, const std::string& path, const std::string& value_yaml) {
+  YAML::Node value;
+  try {
+    value = YAML::Load(value_yaml);
+  } catch (const YAML::Exception& error) {
+    throw InputError(path, value_yaml, "invalid YAML: " + error.msg);
+  }
+  // The dotted path as nested maps around the value, read as a scenario file would be.
+  std::vector<std::string> parts;
+  for (std::size_t begin = 0;;) {
+    const std::size_t dot = path.find('.', begin);
+    parts.push_back(path.substr(begin, dot - begin));
+    if (dot == std::string::npos) break;
+    begin = dot + 1;
+  }
+  YAML::Node node = value;
+  for (auto part = parts.rbegin(); part != parts.rend(); ++part) {
+    YAML::Node block(YAML::NodeType::Map);
+    block[*part] = node;
+    node = block;
+  }
+  detail::YamlReader("").ReadStruct(node, "", scenario);
 }
 
 void SaveScenario(const fs::path& path, const Scenario& scenario) {

@@ -159,6 +159,10 @@ RunResult Run(const Scenario& scenario, const maps::World& world, const RunOptio
                    mission.waypoints.size(),
                    result.plan.planning_time_s + result.plan.optimization_time_s,
                    result.plan.reason));
+  if (!options.fly) {
+    result.ok = true;
+    return result;
+  }
   if (ShouldStop(options.should_stop)) {
     result.interrupted = true;
     return Fail(std::move(result), scenario, options, eval::RunStage::kSimulate, "interrupted");

@@ -22,6 +22,9 @@ void AddPlanCommand(CLI::App& app, CommandStatus& status);
 /// `marsupial plan-campaign`: every reference query and built-in world, a table per map.
 void AddPlanCampaignCommand(CLI::App& app, CommandStatus& status);
 
+/// `marsupial campaign`: list, run-task, merge and run a campaign file's tasks.
+void AddCampaignCommand(CLI::App& app, CommandStatus& status);
+
 /// `marsupial verify`: a mission checked against the exact occupied voxels.
 void AddVerifyCommand(CLI::App& app, CommandStatus& status);
 

@@ -20,6 +20,12 @@ Scenario ParseScenario(const std::string& yaml_text, const std::filesystem::path
 /// schema ParseScenario reads (start, goal and workspace written as values, not file references).
 std::string FormatScenario(const Scenario& scenario);
 
+/// Sets the field at dotted path `path` ("planner.iterations", "sim.step") of `scenario` to the
+/// YAML value `value_yaml` (a scalar, or a flow sequence for a vector). Does not validate the
+/// scenario. Throws InputError naming the field, without a source, for an unknown field or a
+/// value of the wrong kind.
+void SetScenarioField(Scenario& scenario, const std::string& path, const std::string& value_yaml);
+
 /// Writes FormatScenario(scenario) to `path` atomically; throws std::runtime_error on I/O failure.
 void SaveScenario(const std::filesystem::path& path, const Scenario& scenario);
 

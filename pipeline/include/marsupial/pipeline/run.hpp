@@ -25,6 +25,9 @@ struct RunOptions {
   /// written so far whole.
   StopCondition should_stop;
   double world_build_s = 0.0;  ///< How long the world took to build [s], for plan.json.
+  /// Simulate and evaluate a solved plan; false ends the run after the plan files and
+  /// mission.yaml (ok when solved, no metrics.json).
+  bool fly = true;
   /// Told when a stage begins (`began`) and ends, with a one-line description.
   std::function<void(eval::RunStage stage, bool began, const std::string& line)> on_stage;
   /// Told the planned mission before it is flown.
