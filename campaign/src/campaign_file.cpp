@@ -279,9 +279,9 @@ class Reader {
            "is not a built-in world (" + List(builtins) + ") and no data folder was given");
     }
     std::vector<std::string> names = builtins;
-    for (CampaignMap& map : DataFolderMaps(data_dir_)) {
-      if (map.name == name) return map;
-      names.push_back(map.name);
+    for (const std::string& data_map : DataFolderMapNames(data_dir_)) {
+      if (data_map == name) return LoadDataFolderMap(data_dir_, name);
+      names.push_back(data_map);
     }
     Fail(node,
          field,
@@ -413,7 +413,7 @@ std::optional<fs::path> DataMapFile(const fs::path& data_dir, std::string name) 
 
 }  // namespace
 
-std::vector<CampaignMap> DataFolderMaps(const fs::path& data_dir) {
+std::vector<std::string> DataFolderMapNames(const fs::path& data_dir) {
   const fs::path scenarios = data_dir / "scenarios";
   std::error_code ec;
   if (!fs::is_directory(scenarios, ec)) {
@@ -432,24 +432,33 @@ std::vector<CampaignMap> DataFolderMaps(const fs::path& data_dir) {
     }
   }
   std::sort(names.begin(), names.end());
-  std::vector<CampaignMap> maps;
-  for (const std::string& name : names) {
-    CampaignMap map;
-    map.name = name;
-    map.scenario.map.path = fs::absolute(*DataMapFile(data_dir, name)).lexically_normal().string();
-    map.scenario.workspace = LoadReferenceWorkspace(scenarios / (name + "_workspace.yaml"));
-    const fs::path starts = scenarios / (name + "_starts.yaml");
-    const fs::path goals = scenarios / (name + "_goals.yaml");
-    for (const std::string& start : ListReferenceKeys(starts)) {
-      for (const std::string& goal : ListReferenceKeys(goals)) {
-        const std::string goal_name =
-            goal.starts_with(name + "_") ? goal.substr(name.size() + 1) : goal;
-        map.queries.push_back({.name = start + "." + goal_name,
-                               .start = LoadReferenceStart(starts, start),
-                               .goal = LoadReferenceGoal(goals, goal)});
-      }
+  return names;
+}
+
+CampaignMap LoadDataFolderMap(const fs::path& data_dir, const std::string& name) {
+  const fs::path scenarios = data_dir / "scenarios";
+  CampaignMap map;
+  map.name = name;
+  map.scenario.map.path = fs::absolute(*DataMapFile(data_dir, name)).lexically_normal().string();
+  map.scenario.workspace = LoadReferenceWorkspace(scenarios / (name + "_workspace.yaml"));
+  const fs::path starts = scenarios / (name + "_starts.yaml");
+  const fs::path goals = scenarios / (name + "_goals.yaml");
+  for (const std::string& start : ListReferenceKeys(starts)) {
+    for (const std::string& goal : ListReferenceKeys(goals)) {
+      const std::string goal_name =
+          goal.starts_with(name + "_") ? goal.substr(name.size() + 1) : goal;
+      map.queries.push_back({.name = start + "." + goal_name,
+                             .start = LoadReferenceStart(starts, start),
+                             .goal = LoadReferenceGoal(goals, goal)});
     }
-    maps.push_back(std::move(map));
+  }
+  return map;
+}
+
+std::vector<CampaignMap> DataFolderMaps(const fs::path& data_dir) {
+  std::vector<CampaignMap> maps;
+  for (const std::string& name : DataFolderMapNames(data_dir)) {
+    maps.push_back(LoadDataFolderMap(data_dir, name));
   }
   return maps;
 }

@@ -56,7 +56,6 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   marsupial::cli::AddMapCommand(app, status);
   marsupial::cli::AddSimulateCommand(app, status);
   marsupial::cli::AddPlanCommand(app, status);
-  marsupial::cli::AddPlanCampaignCommand(app, status);
   marsupial::cli::AddCampaignCommand(app, status);
   marsupial::cli::AddVerifyCommand(app, status);
   marsupial::cli::AddRunCommand(app, status);

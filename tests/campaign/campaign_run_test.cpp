@@ -1,6 +1,7 @@
 // Tests of `marsupial campaign run` on the real binary: a small campaign of the built-in worlds
 // interrupted by SIGINT and resumed, a serial run that merges to the same table, and the OMPL
 // logs loaded by ompl_benchmark_statistics.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -249,6 +250,48 @@ TEST_F(CampaignRun, OmplLogsLoadWithOneRunRowPerTaskEqualToTheTable) {
       }
     }
   }
+}
+
+// One corridor task of `limits` under a 60 s search that only the time limit ends.
+std::string OneTaskCampaign(const std::string& limits) {
+  return "time_limit: 60\nmaps: [corridor]\nlimits: " + limits +
+         "\nconfigurations:\n  - {name: a, planner: rrtstar, set: {planner.stop_rule: "
+         "time_limit}}\n";
+}
+
+TEST(CampaignRunTask, TheWallTimeLimitKillsTheTaskAndIsItsStatus) {
+  const fs::path dir = marsupial::testing::ScratchDir("campaign_run_test") / "timeout";
+  fs::remove_all(dir);
+  const fs::path file = dir.parent_path() / "timeout.yaml";
+  std::ofstream(file) << OneTaskCampaign("{task_time: 1}");
+  const auto run =
+      RunMarsupial("campaign run-task " + file.string() + " --index 0 -o " + dir.string());
+  ASSERT_EQ(run.status, 0) << run.out;
+  const std::string result = ReadFile(dir / "tasks/corridor/builtin/a/s0/result.json");
+  EXPECT_NE(result.find("\"status\": \"timeout\""), std::string::npos) << result;
+  EXPECT_NE(result.find("killed after 1 s (limits.task_time)"), std::string::npos) << result;
+  // Finished: a second call runs nothing.
+  const auto again =
+      RunMarsupial("campaign run-task " + file.string() + " --index 0 -o " + dir.string());
+  EXPECT_EQ(again.status, 0);
+  EXPECT_NE(again.out.find("0 run, 1 already finished"), std::string::npos) << again.out;
+}
+
+TEST(CampaignRunTask, AFolderOfAnotherVersionOfTheCampaignIsRefused) {
+  const fs::path dir = marsupial::testing::ScratchDir("campaign_run_test") / "versions";
+  fs::remove_all(dir);
+  const fs::path first = dir.parent_path() / "version_1.yaml";
+  const fs::path second = dir.parent_path() / "version_2.yaml";
+  std::ofstream(first) << OneTaskCampaign("{task_time: 1}");
+  std::ofstream(second) << OneTaskCampaign("{task_time: 1}") << "seeds: [1]\n";
+  ASSERT_EQ(
+      RunMarsupial("campaign run-task " + first.string() + " --index 0 -o " + dir.string()).status,
+      0);
+  const auto refused =
+      RunMarsupial("campaign run-task " + second.string() + " --index 0 -o " + dir.string(), true);
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_EQ(std::count(refused.out.begin(), refused.out.end(), '\n'), 1) << refused.out;
+  EXPECT_NE(refused.out.find("campaign.json: hash = "), std::string::npos) << refused.out;
 }
 
 }  // namespace

@@ -149,7 +149,7 @@ class BadInputs final : public ::testing::Environment {
               Replace(s,
                       "start: {ugv_position: [-2.5, 0], ugv_yaw: 0}",
                       "start: {file: " + starts.string() + ", key: no_such_start}"));
-    // plan-campaign's data folder: the reference query files of stage_1, one broken at a time.
+    // Campaign data folders: the reference query files of stage_1, one broken at a time.
     for (const std::string name : {"campaign_ws", "campaign_starts"}) {
       fs::create_directories(in / name / "scenarios");
       for (const char* kind : {"workspace", "starts", "goals"}) {
@@ -164,7 +164,15 @@ class BadInputs final : public ::testing::Environment {
       WriteText(ws, Replace(ReadText(ws), "ws_x_max: 5", "ws_x_max: five"));
       const fs::path st = in / "campaign_starts" / "scenarios" / "stage_1_starts.yaml";
       WriteText(st, Replace(ReadText(st), "initial_pos_ugv_x:", "initial_pos_ugv_q:"));
+      for (const char* name : {"campaign_ws", "campaign_starts"}) {
+        fs::create_directories(in / name / "maps");
+        fs::create_symlink(kData / "maps" / "stage_1.bt", in / name / "maps" / "stage_1.bt");
+      }
     }
+    WriteText(in / "c_stage_1.yaml",
+              "maps: [stage_1]\nconfigurations: [{name: a, planner: rrtstar}]\n");
+    WriteText(in / "c_stage_9.yaml",
+              "maps: [stage_9]\nconfigurations: [{name: a, planner: rrtstar}]\n");
     WriteText(
         in / "s_fifo_reference.yaml",
         Replace(
@@ -406,20 +414,20 @@ const std::vector<Case> kCases = {
      "plan s_no_ground.yaml -o {out}",
      R"(.*wall\.bt: ground = \d+ drivable cells, none inside the workspace: .*)"},
     {"scenario_start_not_drivable", "plan s_start_off.yaml -o {out}/plan", "start_not_drivable", 1},
-    // The reference query files plan-campaign reads.
+    // The reference query files of a campaign's data folder.
     {"campaign_wrong_type",
-     "plan-campaign campaign_ws --only stage_1",
+     "campaign list c_stage_1.yaml --data campaign_ws",
      R"(campaign_ws/scenarios/stage_1_workspace\.yaml:\d+: ws_x_max = five: must be a number)",
      2,
      true},
     {"campaign_unknown_key",
-     "plan-campaign campaign_starts --only stage_1",
+     "campaign list c_stage_1.yaml --data campaign_starts",
      R"(campaign_starts/scenarios/stage_1_starts\.yaml:\d+: test_1\.initial_pos_ugv_q: unknown key .*)",
      2,
      true},
-    {"campaign_missing_file",
-     "plan-campaign {in} --only stage_1",
-     R"(.*/inputs/scenarios/stage_1_workspace\.yaml: cannot open the file)"},
+    {"campaign_missing_folder",
+     "campaign list c_stage_1.yaml --data {in}",
+     R"(--data = .*/inputs: has no scenarios/ folder)"},
     // Octree files (map, simulate --map, verify --map).
     {"octree_truncated",
      "map info truncated.bt",
@@ -532,9 +540,9 @@ const std::vector<Case> kCases = {
      R"(other\.bt: unexpected argument \(see --help\))"},
     {"flag_format", "evaluate {in}/run_good --format xml", R"(--format = xml: must be one of .*)"},
     {"flag_paper_row", "evaluate {in}/run_good --paper table9", R"(--paper = table9: must be .*)"},
-    {"flag_campaign_map",
-     "plan-campaign {in} --only stage_9",
-     R"(--only = stage_9: must be one of stage_1, .*)"},
+    {"campaign_unknown_map",
+     "campaign list c_stage_9.yaml --data campaign_ws",
+     R"(c_stage_9\.yaml:1: maps\[0\] = stage_9: is not a built-in world nor a map of .*)"},
     {"flag_workspace",
      "map distance wall.bt --at 0,0,1 --workspace 1,2,3",
      R"(--workspace = 1,2,3: .*)"},

@@ -1,4 +1,4 @@
-// Tests of `marsupial plan` and `marsupial plan-campaign` on the real binary: a solved plan, a
+// Tests of `marsupial plan` on the real binary: a solved plan, a
 // refusal and no solution (exit 1), the campaign's table, and SIGINT during the search.
 #include <chrono>
 #include <csignal>
@@ -60,36 +60,6 @@ TEST(PlanCommand, NoSolutionIsExitOne) {
       run.out.rfind("no_solution: ", 0) == 0 || run.out.rfind("goal_unreachable: ", 0) == 0;
   EXPECT_TRUE(no_path) << run.out;
   EXPECT_FALSE(std::filesystem::exists(Scratch() / "unsolved" / "plan.yaml"));
-}
-
-TEST(PlanCampaignCommand, TabulatesABuiltinWorld) {
-  setenv("MARSUPIAL_WORLD_DIR", (Scratch() / "worlds").c_str(), 1);
-  const ProcessResult run =
-      RunMarsupial("plan-campaign " + Scratch().string() + " --only corridor --time-limit 10");
-  ASSERT_EQ(run.status, 0) << run.out;
-  // The header, then corridor: 1 query, feasible, solved, none refused ... and no violation.
-  std::istringstream lines(run.out);
-  std::string header;
-  std::string row;
-  std::getline(lines, header);
-  std::getline(lines, row);
-  EXPECT_EQ(header.rfind("map", 0), 0u) << run.out;
-  EXPECT_EQ(header.substr(header.find_last_not_of(' ') - 3), "viol") << run.out;
-  std::istringstream cells(row);
-  std::string map;
-  int queries = 0;
-  int feasible = 0;
-  int solved = 0;
-  int refused = 0;
-  cells >> map >> queries >> feasible >> solved >> refused;
-  EXPECT_EQ(map, "corridor");
-  EXPECT_EQ(queries, 1);
-  EXPECT_EQ(feasible, 1);
-  EXPECT_EQ(solved, 1);
-  EXPECT_EQ(refused, 0);
-  // The violations column: the last number before the world time.
-  const std::string before_world = row.substr(0, row.find("  (world"));
-  EXPECT_EQ(before_world.substr(before_world.find_last_of(' ') + 1), "0") << row;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "marsupial/campaign/campaign.hpp"
 
@@ -23,5 +24,11 @@ Campaign ParseCampaign(const std::string& yaml_text,
 /// files and a map maps/<prefix>.bt, <prefix> being <name> or its longest '_'-separated prefix
 /// that has one (teatro_wall: teatro.bt), sorted by name. Their queries are every start x goal.
 std::vector<CampaignMap> DataFolderMaps(const std::filesystem::path& data_dir);
+
+/// The names of DataFolderMaps(data_dir), without reading their files.
+std::vector<std::string> DataFolderMapNames(const std::filesystem::path& data_dir);
+
+/// The map `name` of DataFolderMapNames(data_dir) with its queries.
+CampaignMap LoadDataFolderMap(const std::filesystem::path& data_dir, const std::string& name);
 
 }  // namespace marsupial::campaign

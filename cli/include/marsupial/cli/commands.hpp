@@ -19,9 +19,6 @@ void AddSimulateCommand(CLI::App& app, CommandStatus& status);
 /// `marsupial plan`: a tethered UGV + UAV plan for a scenario (plan.yaml, plan.json).
 void AddPlanCommand(CLI::App& app, CommandStatus& status);
 
-/// `marsupial plan-campaign`: every reference query and built-in world, a table per map.
-void AddPlanCampaignCommand(CLI::App& app, CommandStatus& status);
-
 /// `marsupial campaign`: list, run-task, merge and run a campaign file's tasks.
 void AddCampaignCommand(CLI::App& app, CommandStatus& status);
 
