@@ -277,6 +277,20 @@ TEST(CampaignRunTask, TheWallTimeLimitKillsTheTaskAndIsItsStatus) {
   EXPECT_NE(again.out.find("0 run, 1 already finished"), std::string::npos) << again.out;
 }
 
+TEST(CampaignRunTask, TheMemoryLimitIsItsStatus) {
+  const fs::path dir = marsupial::testing::ScratchDir("campaign_run_test") / "memory";
+  fs::remove_all(dir);
+  const fs::path file = dir.parent_path() / "memory.yaml";
+  std::ofstream(file) << OneTaskCampaign("{memory: 64}");
+  const auto run =
+      RunMarsupial("campaign run-task " + file.string() + " --index 0 -o " + dir.string());
+  ASSERT_EQ(run.status, 0) << run.out;
+  EXPECT_NE(run.out.find("corridor/builtin/a/s0: memory_limit (out of memory (limits.memory = "
+                         "64 MiB))"),
+            std::string::npos)
+      << run.out;
+}
+
 TEST(CampaignRunTask, AFolderOfAnotherVersionOfTheCampaignIsRefused) {
   const fs::path dir = marsupial::testing::ScratchDir("campaign_run_test") / "versions";
   fs::remove_all(dir);
