@@ -28,7 +28,9 @@ TEST(WriteFileAtomically, ReplacesTheWholeFileAndLeavesNoTemporary) {
   WriteFileAtomically(path, "first version, longer than the second\n");
   WriteFileAtomically(path, std::string("second\0binary", 13));
   EXPECT_EQ(Read(path), std::string("second\0binary", 13));
-  EXPECT_FALSE(fs::exists(dir / "out.yaml.tmp"));
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
+    EXPECT_EQ(entry.path().filename(), "out.yaml") << "left behind";
+  }
 }
 
 TEST(WriteFileAtomically, MissingFolderThrowsNamingThePath) {

@@ -7,6 +7,7 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "marsupial/mission/input_error.hpp"
 
@@ -244,7 +245,7 @@ TEST(SaveMission, WritesAFileThatLoadsBack) {
   EXPECT_EQ(back.waypoints[0].p_WG, mission.waypoints[0].p_WG);
   EXPECT_EQ(back.waypoints[0].tether_length, mission.waypoints[0].tether_length);
   EXPECT_NEAR(back.waypoints[0].yaw_WG, mission.waypoints[0].yaw_WG, 1e-15);
-  EXPECT_FALSE(fs::exists(dir / "mission.yaml.tmp"));
+  EXPECT_FALSE(fs::exists(dir / ("mission.yaml.tmp" + std::to_string(getpid()))));
 }
 
 }  // namespace

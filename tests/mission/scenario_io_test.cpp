@@ -7,6 +7,7 @@
 #include <limits>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "marsupial/mission/input_error.hpp"
 
@@ -293,7 +294,7 @@ TEST(SaveScenario, WritesAFileThatLoadsBack) {
   const Scenario scenario = EveryFieldChanged();
   SaveScenario(dir / "config.yaml", scenario);
   EXPECT_EQ(LoadScenario(dir / "config.yaml"), scenario);
-  EXPECT_FALSE(fs::exists(dir / "config.yaml.tmp"));
+  EXPECT_FALSE(fs::exists(dir / ("config.yaml.tmp" + std::to_string(getpid()))));
 }
 
 TEST(LoadScenario, MissingFileNamesThePath) {

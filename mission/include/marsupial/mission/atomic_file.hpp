@@ -6,7 +6,8 @@
 
 namespace marsupial {
 
-/// Writes `content` to a temporary file beside `path`, then renames it over `path`.
+/// Writes `content` to a temporary file beside `path` (`<path>.tmp<pid>`), then renames it over
+/// `path`.
 /// Throws std::runtime_error naming the path when the file cannot be written.
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view content);
 
