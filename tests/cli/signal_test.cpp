@@ -1,5 +1,5 @@
 // SIGINT and SIGTERM sent to the real binary mid-work: simulate, run, plan (during the search) and
-// plan-campaign exit 130 or 143, say `interrupted` in their own files and leave every file of
+// campaign run exit 130 or 143, say `interrupted` in their own files and leave every file of
 // their output folder whole.
 #include <algorithm>
 #include <chrono>
@@ -38,7 +38,7 @@ using Clock = std::chrono::steady_clock;
 // for a loaded machine.
 constexpr double kStartBound_s = 90.0;
 constexpr double kExitBound_s = 5.0;
-// CPU time [s] past which plan and plan-campaign are searching: building open_field or the room
+// CPU time [s] past which plan and a campaign's task are searching: building open_field or the room
 // takes under 0.6 s of it.
 constexpr double kSearchCpu_s = 2.0;
 
@@ -87,6 +87,38 @@ double CpuSeconds(pid_t pid) {
   long long system_ticks = 0;
   stat >> user_ticks >> system_ticks;
   return static_cast<double>(user_ticks + system_ticks) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+// CPU time [s] of the process and all its descendants, from /proc.
+double TreeCpuSeconds(pid_t root) {
+  std::vector<std::pair<pid_t, pid_t>> parents;  // (pid, parent pid) of every process
+  for (const fs::directory_entry& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.empty() || !std::all_of(name.begin(), name.end(), ::isdigit)) continue;
+    std::istringstream stat(ReadText(e.path() / "stat"));
+    std::string field;
+    std::getline(stat, field, ')');
+    char state = 0;
+    pid_t parent = 0;
+    if (stat >> state >> parent) parents.emplace_back(std::stoi(name), parent);
+  }
+  std::vector<pid_t> tree = {root};
+  for (std::size_t i = 0; i < tree.size(); ++i) {
+    for (const auto& [pid, parent] : parents) {
+      if (parent == tree[i]) tree.push_back(pid);
+    }
+  }
+  double total = 0.0;
+  for (const pid_t pid : tree) total += CpuSeconds(pid);
+  return total;
+}
+
+// The built-in room, one configuration, a 60 s search.
+fs::path WriteRoomCampaign(const fs::path& path) {
+  std::ofstream(path) << "time_limit: 60\n"
+                         "maps: [room]\n"
+                         "configurations:\n  - {name: rrtstar, planner: rrtstar}\n";
+  return path;
 }
 
 // Lines after the header of a CSV file so far.
@@ -260,27 +292,28 @@ const std::vector<Case>& Cases() {
          // No plan.yaml for an unfinished plan.
          EXPECT_FALSE(fs::exists(dir / "out" / "plan.yaml"));
        }},
-      // The room's query finds no path (docs/planner.md): its search runs to the time limit.
-      {"plan_campaign",
+      // The room's query finds no path (docs/planner.md): its task searches to the time limit.
+      {"campaign",
        [](const fs::path& dir) {
-         return std::vector<std::string>{"plan-campaign",
-                                         dir.string(),
-                                         "--only",
-                                         "room",
-                                         "--time-limit",
-                                         "60",
-                                         "--json",
-                                         (dir / "out" / "campaign.json").string()};
+         return std::vector<std::string>{"campaign",
+                                         "run",
+                                         WriteRoomCampaign(dir / "campaign.yaml").string(),
+                                         "-j",
+                                         "1",
+                                         "-o",
+                                         (dir / "out").string()};
        },
-       [](const fs::path&, pid_t pid) { return CpuSeconds(pid) > kSearchCpu_s; },
+       [](const fs::path&, pid_t pid) { return TreeCpuSeconds(pid) > kSearchCpu_s; },
        [](const fs::path& dir) {
-         const nlohmann::json rows = ReadJson(dir / "out" / "campaign.json");
-         ASSERT_TRUE(rows.is_array());
-         ASSERT_FALSE(rows.empty());
-         const nlohmann::json& last = rows.back();
-         EXPECT_EQ(last.at("map"), "room");
-         EXPECT_EQ(last.at("status"), "interrupted");
-         ExpectStoppedMidSearch(last);
+         const nlohmann::json campaign = ReadJson(dir / "out" / "campaign.json");
+         EXPECT_EQ(campaign.at("tasks").size(), 1u);
+         // The stopped task has no result: the next run redoes it.
+         for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir / "out")) {
+           EXPECT_NE(e.path().filename(), "result.json") << e.path();
+         }
+         EXPECT_NE(ReadText(dir / "out.log").find("interrupted: 0 of 1 tasks done"),
+                   std::string::npos)
+             << ReadText(dir / "out.log");
        }},
   };
   return cases;
