@@ -159,6 +159,8 @@ void ExpectWholeFiles(const fs::path& dir) {
       EXPECT_NO_THROW(LoadMission(path));
     } else if (ext == ".html") {
       EXPECT_TRUE(ReadText(path).ends_with("</html>\n"));
+    } else if (path.filename() == "task.log") {
+      // A campaign task's own stderr, line by line: text, any length.
     } else {
       ADD_FAILURE() << "a file that is not whole or not expected";
     }
