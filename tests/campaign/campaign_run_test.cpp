@@ -2,12 +2,12 @@
 // interrupted by SIGINT and resumed, a serial run that merges to the same table, and the OMPL
 // logs loaded by ompl_benchmark_statistics.
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -51,7 +51,26 @@ const std::set<std::string> kWallClockColumns = {
 
 // A reason with the durations it quotes ("no path found in 0.25 s") masked.
 std::string WithoutDurations(const std::string& reason) {
-  return std::regex_replace(reason, std::regex("[0-9.]+ s\\b"), "# s");
+  const auto is_number = [](char c) {
+    return std::isdigit(static_cast<unsigned char>(c)) || c == '.';
+  };
+  std::string out;
+  std::size_t i = 0;
+  while (i < reason.size()) {
+    std::size_t end = i;
+    while (end < reason.size() && is_number(reason[end])) ++end;
+    const bool seconds =
+        end > i && reason.compare(end, 2, " s") == 0 &&
+        (end + 2 == reason.size() || !std::isalnum(static_cast<unsigned char>(reason[end + 2])));
+    if (seconds) {
+      out += "# s";
+      i = end + 2;
+    } else {
+      out += reason.substr(i, std::max<std::size_t>(end - i, 1));
+      i = std::max(end, i + 1);
+    }
+  }
+  return out;
 }
 
 using Table = std::vector<std::map<std::string, std::string>>;
