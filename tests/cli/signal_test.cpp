@@ -198,27 +198,25 @@ fs::path WriteOpenFieldMission(const fs::path& path) {
   return path;
 }
 
-// The built-in open_field as a scenario file: a plan across it (a few seconds until it converges),
-// simulated at wall-clock pace.
-fs::path WriteOpenFieldRunScenario(const fs::path& path) {
+// open_field's query as a scenario file, with `rest` (planner and sim blocks) after it.
+fs::path WriteOpenFieldScenario(const fs::path& path, const std::string& rest) {
   std::ofstream(path) << "map:\n  path: builtin:open_field\n"
                          "workspace:\n  min: [-9.5, -9.5, 0]\n  max: [9.5, 9.5, 6]\n"
                          "start:\n  ugv_position: [-7, -7]\n"
                          "goal:\n  uav_position: [6, 6, 3]\n"
-                         "planner:\n  time_limit: 20\n"
-                         "sim:\n  realtime: true\n"
-                         "seed: 3\n";
+                      << rest;
   return path;
+}
+
+// A plan across open_field (a few seconds until it converges), simulated at wall-clock pace.
+fs::path WriteOpenFieldRunScenario(const fs::path& path) {
+  return WriteOpenFieldScenario(path,
+                                "planner:\n  time_limit: 20\nsim:\n  realtime: true\nseed: 3\n");
 }
 
 // open_field's query with a 60 s search that runs to its time limit.
 fs::path WriteOpenFieldPlanScenario(const fs::path& path) {
-  std::ofstream(path) << "map:\n  path: builtin:open_field\n"
-                         "workspace:\n  min: [-9.5, -9.5, 0]\n  max: [9.5, 9.5, 6]\n"
-                         "start:\n  ugv_position: [-7, -7]\n"
-                         "goal:\n  uav_position: [6, 6, 3]\n"
-                         "planner:\n  stop_rule: time_limit\n  time_limit: 60\n";
-  return path;
+  return WriteOpenFieldScenario(path, "planner:\n  stop_rule: time_limit\n  time_limit: 60\n");
 }
 
 // The simulation is under way: the recorder has flushed rows.
