@@ -21,7 +21,7 @@ int main() {
   const planner::PlanResult result = planner::Plan(scenario, world);
   std::cout << planner::ToString(result.status) << ": " << result.reason << "\n";
   if (result.status != planner::PlanStatus::kSolved) return 1;
-  const planner::PathFigures& out = result.optimized_kept ? result.after : result.before;
+  const planner::PathFigures& out = planner::OutputFigures(result);
   std::cout << result.waypoints.size() << " waypoints; UGV " << out.ugv_length << " m, UAV "
             << out.uav_length << " m, " << out.duration_s << " s; tether " << out.min_tether_length
             << " .. " << out.max_tether_length << " m\n"

@@ -8,6 +8,7 @@ marsupial_module(planner
     src/feasibility.cpp
     src/field_bounds.cpp
     src/law_timing.cpp
+    src/length_repair.cpp
     src/plan.cpp
     src/robust_tether.cpp
     src/sampling_search.cpp

@@ -26,7 +26,7 @@ void AddPlanFigures(const planner::PlanResult& plan, std::map<std::string, doubl
   const bool solved = plan.status == planner::PlanStatus::kSolved;
   figures["solved"] = solved ? 1.0 : 0.0;
   if (!solved) return;
-  const planner::PathFigures& path = plan.optimized_kept ? plan.after : plan.before;
+  const planner::PathFigures& path = planner::OutputFigures(plan);
   figures["waypoints"] = static_cast<double>(plan.waypoints.size());
   figures["ugv_length"] = path.ugv_length;
   figures["uav_length"] = path.uav_length;

@@ -73,7 +73,7 @@ ExitCode RunPlan(const PlanFlags& flags) {
     return StopRequested() ? StopExitCode() : ExitCode::kInterrupted;
   }
   if (result.status == planner::PlanStatus::kSolved) {
-    const planner::PathFigures& out = result.optimized_kept ? result.after : result.before;
+    const planner::PathFigures& out = planner::OutputFigures(result);
     std::cout << fmt::format(
         "{} waypoints, UGV {:.2f} m, UAV {:.2f} m, {:.1f} s; first solution {:.3f} s, planning "
         "{:.3f} s, optimisation {:.3f} s, world {:.3f} s\n{}\n",

@@ -65,6 +65,7 @@ std::string FormatPlanJson(const Scenario& scenario,
       {"optimized", r.optimized},
       {"optimized_kept", r.optimized_kept},
       {"optimization_note", r.optimization_note},
+      {"lengths_repaired", r.lengths_repaired},
       {"robust_lengths", scenario.planner.robust_lengths},
       {"uav_tracking_tolerance_m",
        scenario.planner.robust_lengths ? scenario.planner.uav_tracking_tolerance : 0.0},
@@ -76,7 +77,7 @@ std::string FormatPlanJson(const Scenario& scenario,
   if (solved || r.status == planner::PlanStatus::kVerificationFailed) {
     j["before_optimization"] = FiguresJson(r.before);
     j["after_optimization"] = FiguresJson(r.after);
-    const planner::PathFigures& out = r.optimized_kept ? r.after : r.before;
+    const planner::PathFigures& out = planner::OutputFigures(r);
     j["ugv_path_length_m"] = out.ugv_length;
     j["uav_path_length_m"] = out.uav_length;
     j["tether_length_range_m"] = {out.min_tether_length, out.max_tether_length};

@@ -18,6 +18,7 @@
 
 #include "drivable_field.hpp"
 #include "law_timing.hpp"
+#include "length_repair.hpp"
 #include "sampling_search.hpp"
 #include "trajectory_optimizer.hpp"
 
@@ -730,6 +731,23 @@ PlanResult Plan(const Scenario& scenario,
   result.optimization_time_s = Seconds(t_optimize);
   result.unknown_fraction = UnknownFraction(output, world.map);
 
+  if (!output_report.ok()) {
+    const auto verify = [&](const Trajectory& t) {
+      return VerifyPath(ToVerify(ToWaypoints(t, start_yaw, scenario.robot)),
+                        world.obstacles,
+                        verify_options,
+                        &world.field);
+    };
+    const std::optional<RepairedPath> repaired =
+        RepairLengths(output, output_report, verify, {.max_length = options.max_tether_length});
+    if (repaired) {
+      output = repaired->trajectory;
+      output_waypoints = ToWaypoints(output, start_yaw, scenario.robot);
+      output_report = repaired->report;
+      result.after = Figures(output, output_report);
+      result.lengths_repaired = true;
+    }
+  }
   if (!output_report.ok()) {
     result.status = PlanStatus::kVerificationFailed;
     result.reason = "the path fails the exact check: " + output_report.violations[0].reason;

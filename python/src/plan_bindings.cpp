@@ -146,7 +146,7 @@ void BindPlan(py::module_& m) {
           "figures",
           [](const PlanHandle& p) {
             const planner::PathFigures& out =
-                p.result.optimized_kept ? p.result.after : p.result.before;
+                planner::OutputFigures(p.result);
             return Figures(out);
           },
           "Figures of the output path: lengths [m], duration [s], turning [rad], ...")

@@ -247,6 +247,7 @@ struct Simulation::Impl {
 
   std::optional<Watchdogs> watchdogs;
   std::optional<double> takeoff_began;
+  double takeoff_climb = kTakeoffClimb;  // [m] above the platform before tracking.
   std::vector<TetherJointState> joint_states;
   std::vector<Eigen::Vector3d> p_W_joints;
 };
@@ -293,6 +294,10 @@ Simulation::Impl::Impl(const Model& m, const Mission& mission_in, SimulationOpti
   uav.p_WA = options.uav_start.value_or(platform);
   const bool on_platform = (uav.p_WA - platform).norm() <= model.robot.winch.platform_radius;
   if (on_platform) uav.p_WA = platform;
+  // A mission that starts with the UAV on the platform plans its own take-off: no climb first.
+  if ((mission.waypoints.front().p_WA - platform).norm() <= model.robot.winch.platform_radius) {
+    takeoff_climb = 0.0;
+  }
   yaw_uav = ugv.yaw;
   uav.q_WA = Eigen::Quaterniond(Eigen::AngleAxisd(yaw_uav, Eigen::Vector3d::UnitZ()));
   uav_body = dBodyCreate(world);
@@ -432,7 +437,7 @@ void Simulation::Impl::UpdateTargets() {
   const Waypoint& w = mission.waypoints[std::min(wp, n - 1)];
   if (phase == Phase::kTakeoff || phase == Phase::kOnPlatform) {
     const Eigen::Vector3d p = Platform();
-    uav_command.p_WA = p + Eigen::Vector3d(0.0, 0.0, kTakeoffClimb);
+    uav_command.p_WA = p + Eigen::Vector3d(0.0, 0.0, takeoff_climb);
   } else {
     uav_command.p_WA = live_uav.value_or(w.p_WA);
   }

@@ -46,3 +46,7 @@ marsupial_test(planner_tether_load_test SOURCES tether_load_test.cpp
 # Plans four queries of the shared data twice (robust lengths on and off) and sweeps them.
 marsupial_test(planner_robust_tether_sweep_test SOURCES robust_tether_sweep_test.cpp
                DEPS marsupial::planner marsupial::pipeline LABEL long)
+
+marsupial_test(planner_length_repair_test SOURCES length_repair_test.cpp DEPS marsupial::planner
+               LABEL unit)
+target_include_directories(planner_length_repair_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)

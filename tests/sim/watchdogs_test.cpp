@@ -129,6 +129,24 @@ TEST(Watchdogs, TakeoffUnderACeilingDivergesAfterItsTimeout) {
   EXPECT_EQ(off.status, SimStatus::kTimedOut) << off.message;
 }
 
+// A plan from a start on the platform leaves it sideways, under a ceiling too low for the 0.5 m
+// climb of a take-off off the mission: it is flown as planned.
+TEST(Watchdogs, AMissionStartingOnThePlatformLeavesItAsPlannedUnderACeiling) {
+  const maps::World world = FloorWorld(true);
+  SimConfig sim;
+  sim.takeoff_timeout_s = 3.0;
+  sim.max_sim_time_s = 30.0;
+  const Eigen::Vector3d p_W_platform = RobotConfig{}.winch.p_GP;
+  Mission mission;
+  mission.waypoints.push_back(
+      {.p_WG = {0, 0, 0}, .yaw_WG = 0.0, .p_WA = p_W_platform, .tether_length = 0.5});
+  mission.waypoints.push_back(
+      {.p_WG = {0, 0, 0}, .yaw_WG = 0.0, .p_WA = {2.2, 0.0, 1.2}, .tether_length = 2.5});
+  const SimSummary s = Fly(MakeModel(RobotConfig{}, TetherConfig{}, sim, &world), mission);
+  EXPECT_EQ(s.status, SimStatus::kCompleted) << s.message;
+  EXPECT_EQ(s.targets_reached, 2);
+}
+
 TEST(Watchdogs, MissionUnderTheFloorDiverges) {
   // A mission whose UGV waypoints lie 1 m under the map's floor (another frame's heights): the
   // UGV finds no ground under them and drives at that depth.

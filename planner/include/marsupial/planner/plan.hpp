@@ -76,8 +76,17 @@ struct PlanResult {
   bool optimized = false;            ///< The optimiser ran.
   bool optimized_kept = false;       ///< Its result is the output.
   std::string optimization_note;     ///< Why it was kept or rejected.
-  double unknown_fraction = 0.0;     ///< Share of checked UAV states in unknown space.
+  /// The exact check found the tether too short or too loaded between two sampled states, and
+  /// the output's lengths were raised there until it passed (its figures are in `after`).
+  bool lengths_repaired = false;
+  double unknown_fraction = 0.0;  ///< Share of checked UAV states in unknown space.
 };
+
+/// The figures of the path a plan returns: `after` when the optimiser's or the length repair's
+/// path is the output, else `before`.
+inline const PathFigures& OutputFigures(const PlanResult& result) {
+  return result.optimized_kept || result.lengths_repaired ? result.after : result.before;
+}
 
 /// How a plan is run, beside its scenario.
 struct PlanOptions {
