@@ -145,8 +145,7 @@ void BindPlan(py::module_& m) {
       .def_property_readonly(
           "figures",
           [](const PlanHandle& p) {
-            const planner::PathFigures& out =
-                planner::OutputFigures(p.result);
+            const planner::PathFigures& out = planner::OutputFigures(p.result);
             return Figures(out);
           },
           "Figures of the output path: lengths [m], duration [s], turning [rad], ...")
