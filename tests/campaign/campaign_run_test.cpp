@@ -30,21 +30,9 @@ namespace fs = std::filesystem;
 using marsupial::testing::RunMarsupial;
 using marsupial::testing::RunShell;
 
-// Two maps (corridor solves, room does not within 400 iterations), two configurations, the
-// iteration stop rule under a generous time limit, one flown task (corridor x rrtstar).
-constexpr const char* kCampaign = R"(time_limit: 60
-maps:
-  - {name: corridor, fly: true}
-  - room
-configurations:
-  - name: rrtstar
-    planner: rrtstar
-    set: {planner.stop_rule: iterations, planner.iterations: 400}
-  - name: rrtconnect
-    planner: rrtconnect
-    fly: false
-    set: {planner.stop_rule: iterations, planner.iterations: 400, optimizer.enabled: false}
-)";
+// The small campaign (tests/campaign/small_campaign.yaml): corridor and room under RRT* and
+// RRT-Connect, corridor x RRT* flown.
+constexpr const char* kCampaignFile = MARSUPIAL_SOURCE_DIR "/tests/campaign/small_campaign.yaml";
 constexpr int kTasks = 4;
 const std::set<std::string> kWallClockColumns = {
     "task_time", "planning_time", "optimization_time", "first_solution_time", "sim_wall_time"};
@@ -177,7 +165,7 @@ class CampaignRun : public ::testing::Test {
     fs::remove_all(scratch_ / "parallel");
     fs::remove_all(scratch_ / "serial");
     campaign_ = scratch_ / "small.yaml";
-    std::ofstream(campaign_) << kCampaign;
+    fs::copy_file(kCampaignFile, campaign_, fs::copy_options::overwrite_existing);
 
     interrupted_status_ = RunAndInterrupt(campaign_, scratch_ / "parallel");
     for (const fs::path& file : ResultFiles(scratch_ / "parallel")) {

@@ -1,0 +1,212 @@
+#!/usr/bin/env bash
+# The Slurm recipe of docs/campaigns.md on a private one-node cluster: munged with its own key and
+# socket, slurmctld and slurmd (Debian's packages) with their own slurm.conf, ports and state under
+# the build folder. The small campaign goes out as a job array of docs/campaign.sbatch, one
+# element per task, and is merged by a dependent job; one result per element, and a table equal
+# to the reference `campaign run -j 1`'s. The daemons are stopped however the test ends.
+#
+# usage: campaign_slurm_test.sh BINARY_DIR SOURCE_DIR
+set -euo pipefail
+binary_dir=$(cd "$1" && pwd)
+source_dir=$(cd "$2" && pwd)
+source "$source_dir/tests/campaign/recipe_lib.sh"
+
+work=$binary_dir/test_scratch/campaign_slurm_test
+cluster=$work/cluster
+socket=$cluster/munge/munge.socket
+export SLURM_CONF=$cluster/slurm.conf
+timeout_s=30
+recipe_timeout_s=120
+
+for tool in munged mungekey slurmctld slurmd sbatch sinfo squeue scancel python3; do
+  command -v "$tool" >/dev/null || fail "$tool is not installed (scripts/setup installs it)"
+done
+((${#socket} < 108)) || fail "$socket: longer than a Unix socket path may be"
+# docs/campaigns.md shows the script the test runs.
+shown=$(doc_block '<!-- docs/campaign.sbatch, compared with the file by tests/campaign/campaign_slurm_test.sh. -->')
+[ "$shown" = "$(cat "$source_dir/docs/campaign.sbatch")" ] ||
+  fail "docs/campaigns.md shows another script than docs/campaign.sbatch: $(diff <(echo "$shown") "$source_dir/docs/campaign.sbatch")"
+
+# Daemons a killed earlier run of this test left behind: those whose command line names its folder.
+for pid_file in "$cluster"/*.pid; do
+  [ -f "$pid_file" ] || continue
+  pid=$(cat "$pid_file")
+  if tr '\0' ' ' <"/proc/$pid/cmdline" 2>/dev/null | grep -qF "$cluster/"; then
+    kill -KILL "$pid" 2>/dev/null || true
+  fi
+done
+
+make_recipe_folder "$work"
+mkdir -p "$cluster/munge" "$cluster/state" "$cluster/spool"
+chmod 700 "$cluster/state" "$cluster/spool"
+chmod 755 "$cluster/munge"
+ln -s "$source_dir/docs/campaign.sbatch" "$work/campaign.sbatch"
+
+munged_pid=""
+slurmctld_pid=""
+slurmd_pid=""
+recipe_pid=""
+
+print_logs() {
+  local log
+  for log in "$cluster"/*.log "$cluster"/*.out "$work"/slurm-*.out "$work"/recipe.log; do
+    [ -f "$log" ] || continue
+    echo "--- $log"
+    tail -n 60 "$log"
+  done
+}
+
+# Stops `pid` (TERM, then KILL after 10 s) and waits for it.
+stop() {
+  local pid=$1 tries=0
+  [ -n "$pid" ] || return 0
+  kill -TERM "$pid" 2>/dev/null || return 0
+  while kill -0 "$pid" 2>/dev/null && ((tries < 100)); do
+    sleep 0.1
+    tries=$((tries + 1))
+  done
+  kill -KILL "$pid" 2>/dev/null || true
+  wait "$pid" 2>/dev/null || true
+}
+
+# The slurmstepd processes of this cluster: those started under its configuration.
+job_steps() {
+  local pid
+  for pid in $(pgrep -x slurmstepd || true); do
+    if { tr '\0' '\n' <"/proc/$pid/environ"; } 2>/dev/null | grep -qxF "SLURM_CONF=$SLURM_CONF"; then
+      echo "$pid"
+    fi
+  done
+}
+
+# Cancels every job of the private cluster, stops its daemons, and prints their logs on failure.
+cleanup() {
+  local status=$? tries=0 pid
+  trap - EXIT INT TERM
+  stop "$recipe_pid"
+  if [ -n "$slurmctld_pid" ] && kill -0 "$slurmctld_pid" 2>/dev/null; then
+    squeue -h -o %A 2>/dev/null | xargs -r scancel 2>/dev/null || true
+    while [ -n "$(squeue -h -o %A 2>/dev/null)" ] && ((tries < 100)); do
+      sleep 0.1
+      tries=$((tries + 1))
+    done
+  fi
+  tries=0
+  while [ -n "$(job_steps)" ] && ((tries < 50)); do
+    sleep 0.1
+    tries=$((tries + 1))
+  done
+  stop "$slurmd_pid"
+  stop "$slurmctld_pid"
+  for pid in $(job_steps); do
+    echo "stopping the job step $pid" >&2
+    kill -KILL "$pid" 2>/dev/null || true
+  done
+  stop "$munged_pid"
+  if ((status != 0)); then
+    print_logs
+  fi
+  exit "$status"
+}
+trap cleanup EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM
+
+# Waits up to timeout_s for the command to succeed.
+wait_for() {
+  local what=$1 start=$SECONDS
+  shift
+  until "$@"; do
+    ((SECONDS - start < timeout_s)) || fail "$what: not within ${timeout_s} s"
+    sleep 0.2
+  done
+}
+
+# munge: a private key and socket.
+mungekey --create --keyfile="$cluster/munge/munge.key"
+chmod 600 "$cluster/munge/munge.key"
+munged --foreground --socket="$socket" --key-file="$cluster/munge/munge.key" \
+  --pid-file="$cluster/munged.pid" --log-file="$cluster/munged.log" \
+  --seed-file="$cluster/munge/munged.seed" >"$cluster/munged.out" 2>&1 &
+munged_pid=$!
+wait_for "munged's socket $socket" test -S "$socket"
+
+# slurm.conf: one node on 127.0.0.1 with two CPUs, no cgroups, no accounting, free ports.
+free_port() {
+  python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'
+}
+cat >"$SLURM_CONF" <<EOF
+ClusterName=marsupialtest
+SlurmctldHost=$(hostname -s)(127.0.0.1)
+SlurmctldPort=$(free_port)
+SlurmdPort=$(free_port)
+SlurmUser=root
+SlurmdUser=root
+AuthType=auth/munge
+AuthInfo=socket=$socket
+CredType=cred/munge
+StateSaveLocation=$cluster/state
+SlurmdSpoolDir=$cluster/spool
+SlurmctldPidFile=$cluster/slurmctld.pid
+SlurmdPidFile=$cluster/slurmd.pid
+MailProg=/bin/true
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+JobAcctGatherType=jobacct_gather/none
+AccountingStorageType=accounting_storage/none
+JobCompType=jobcomp/none
+MpiDefault=none
+SwitchType=switch/none
+SelectType=select/cons_tres
+SelectTypeParameters=CR_Core
+ReturnToService=2
+# A finished job is forgotten after 4 s, so that sbatch --wait polls every 2 s.
+MinJobAge=4
+NodeName=localhost NodeAddr=127.0.0.1 CPUs=2 RealMemory=1024 State=UNKNOWN
+PartitionName=test Nodes=localhost Default=YES MaxTime=INFINITE State=UP
+EOF
+# In the foreground (-D) with their logs on stderr.
+slurmctld -D -f "$SLURM_CONF" >"$cluster/slurmctld.log" 2>&1 &
+slurmctld_pid=$!
+slurmd -D -N localhost -f "$SLURM_CONF" >"$cluster/slurmd.log" 2>&1 &
+slurmd_pid=$!
+node_idle() { [ "$(sinfo -h -n localhost -o %T 2>/dev/null)" = idle ]; }
+wait_for "the node localhost idle in sinfo" node_idle
+
+# The recipe as docs/campaigns.md writes it, but for two options: the node has 1024 MiB, so the
+# array asks for --mem=1G (the command line overrides the script's #SBATCH lines), and the merge
+# job's sbatch waits for it to end.
+block=$(doc_block '<!-- Run by tests/campaign/campaign_slurm_test.sh. -->')
+recipe=$(sed -e 's/^job=$(sbatch /job=$(sbatch --mem=1G /' \
+  -e 's/^sbatch --dependency=/sbatch --wait --dependency=/' <<<"$block")
+grep -q -- '--mem=1G' <<<"$recipe" || fail "docs/campaigns.md: the recipe has no 'job=\$(sbatch ' line"
+grep -q -- '--wait' <<<"$recipe" || fail "docs/campaigns.md: the recipe has no 'sbatch --dependency=' line"
+cd "$work"
+printf '%s\necho "$job" >array_job\n' "$recipe" >recipe.sh
+echo "--- $work/recipe.sh"
+cat recipe.sh
+# In the background, so that a signal to the test stops it at once.
+timeout "$recipe_timeout_s" bash -euo pipefail recipe.sh >recipe.log 2>&1 &
+recipe_pid=$!
+wait "$recipe_pid" ||
+  fail "the recipe failed (exit status $?; 124: not within ${recipe_timeout_s} s)"
+recipe_pid=""
+cat recipe.log
+
+# One log per array element, each having run its one task; then the merged table.
+n=$(task_count)
+job=$(cat array_job)
+for ((element = 0; element < n; ++element)); do
+  out=slurm-${job}_${element}.out
+  [ -f "$out" ] || fail "no $out for array element $element"
+  grep -q "^array element $element on .*: tasks $element-$element of $n\$" "$out" ||
+    fail "$out: not the element's banner: $(cat "$out")"
+  grep -qx '1 run, 0 already finished' "$out" || fail "$out: not one task run: $(cat "$out")"
+done
+# Each element's exit status, from slurmctld's log (no accounting here).
+exited=$(grep -c "_job_complete: JobId=${job}_[0-9]*([0-9]*) WEXITSTATUS 0\$" "$cluster/slurmctld.log" || true)
+((exited == n)) || fail "$exited array elements of $n exited with status 0 (slurmctld.log)"
+extra=$(find . -maxdepth 1 -name "slurm-${job}_*.out" | wc -l)
+((extra == n)) || fail "$extra array element logs for $n tasks"
+check_against_reference "$work/OUT"
+echo "slurm: $n array elements merged equal to the -j 1 run's"
