@@ -21,6 +21,7 @@ recipe_timeout_s=120
 for tool in munged mungekey slurmctld slurmd sbatch sinfo squeue scancel python3; do
   command -v "$tool" >/dev/null || fail "$tool is not installed (scripts/setup installs it)"
 done
+(($(id -u) == 0)) || fail "slurmd runs jobs as root only: run this test as root (CI does)"
 ((${#socket} < 108)) || fail "$socket: longer than a Unix socket path may be"
 # docs/campaigns.md shows the script the test runs.
 shown=$(doc_block '<!-- docs/campaign.sbatch, compared with the file by tests/campaign/campaign_slurm_test.sh. -->')
@@ -46,10 +47,11 @@ munged_pid=""
 slurmctld_pid=""
 slurmd_pid=""
 recipe_pid=""
+ranges_pid=""
 
 print_logs() {
   local log
-  for log in "$cluster"/*.log "$cluster"/*.out "$work"/slurm-*.out "$work"/recipe.log; do
+  for log in "$cluster"/*.log "$cluster"/*.out "$work"/slurm-*.out "$work"/recipe.log "$work"/ranges.log; do
     [ -f "$log" ] || continue
     echo "--- $log"
     tail -n 60 "$log"
@@ -84,6 +86,7 @@ cleanup() {
   local status=$? tries=0 pid
   trap - EXIT INT TERM
   stop "$recipe_pid"
+  stop "$ranges_pid"
   if [ -n "$slurmctld_pid" ] && kill -0 "$slurmctld_pid" 2>/dev/null; then
     squeue -h -o %A 2>/dev/null | xargs -r scancel 2>/dev/null || true
     while [ -n "$(squeue -h -o %A 2>/dev/null)" ] && ((tries < 100)); do
@@ -172,6 +175,7 @@ slurmd -D -N localhost -f "$SLURM_CONF" >"$cluster/slurmd.log" 2>&1 &
 slurmd_pid=$!
 node_idle() { [ "$(sinfo -h -n localhost -o %T 2>/dev/null)" = idle ]; }
 wait_for "the node localhost idle in sinfo" node_idle
+echo "--- the cluster is up (${SECONDS} s)"
 
 # The recipe as docs/campaigns.md writes it, but for two options: the node has 1024 MiB, so the
 # array asks for --mem=1G (the command line overrides the script's #SBATCH lines), and the merge
@@ -185,28 +189,52 @@ cd "$work"
 printf '%s\necho "$job" >array_job\n' "$recipe" >recipe.sh
 echo "--- $work/recipe.sh"
 cat recipe.sh
-# In the background, so that a signal to the test stops it at once.
+# Meanwhile, ranges: an array of three tasks per element (0-2, 3-3), waited for by sbatch, into
+# OUT3. Both in the background, so that a signal to the test stops them at once.
+n=$(task_count)
+timeout "$recipe_timeout_s" sbatch --parsable --wait --mem=1G --array=0-$(((n + 2) / 3 - 1)) \
+  campaign.sbatch C.yaml OUT3 3 >ranges_job 2>ranges.log &
+ranges_pid=$!
 timeout "$recipe_timeout_s" bash -euo pipefail recipe.sh >recipe.log 2>&1 &
 recipe_pid=$!
 wait "$recipe_pid" ||
   fail "the recipe failed (exit status $?; 124: not within ${recipe_timeout_s} s)"
 recipe_pid=""
 cat recipe.log
+wait "$ranges_pid" ||
+  fail "the array of ranges failed (exit status $?; 124: not within ${recipe_timeout_s} s)"
+ranges_pid=""
+echo "--- both arrays ran (${SECONDS} s)"
 
-# One log per array element, each having run its one task; then the merged table.
-n=$(task_count)
-job=$(cat array_job)
-for ((element = 0; element < n; ++element)); do
-  out=slurm-${job}_${element}.out
-  [ -f "$out" ] || fail "no $out for array element $element"
-  grep -q "^array element $element on .*: tasks $element-$element of $n\$" "$out" ||
-    fail "$out: not the element's banner: $(cat "$out")"
-  grep -qx '1 run, 0 already finished' "$out" || fail "$out: not one task run: $(cat "$out")"
-done
-# Each element's exit status, from slurmctld's log (no accounting here).
-exited=$(grep -c "_job_complete: JobId=${job}_[0-9]*([0-9]*) WEXITSTATUS 0\$" "$cluster/slurmctld.log" || true)
-((exited == n)) || fail "$exited array elements of $n exited with status 0 (slurmctld.log)"
-extra=$(find . -maxdepth 1 -name "slurm-${job}_*.out" | wc -l)
-((extra == n)) || fail "$extra array element logs for $n tasks"
+# Checks the logs of the array `job`, K tasks per element: each element's range, the tasks it
+# ran, and its exit status 0 in slurmctld's log (there is no accounting to ask).
+check_array() {
+  local job=$1 per_element=$2 n elements element first last out logs exited
+  n=$(task_count)
+  elements=$(((n + per_element - 1) / per_element))
+  for ((element = 0; element < elements; ++element)); do
+    first=$((element * per_element))
+    last=$((first + per_element - 1 < n ? first + per_element - 1 : n - 1))
+    out=slurm-${job}_${element}.out
+    [ -f "$out" ] || fail "no $out for array element $element"
+    grep -q "^array element $element on .*: tasks $first-$last of $n\$" "$out" ||
+      fail "$out: not element $element's range $first-$last: $(cat "$out")"
+    grep -qx "$((last - first + 1)) run, 0 already finished" "$out" ||
+      fail "$out: not $((last - first + 1)) tasks run: $(cat "$out")"
+  done
+  logs=$(find . -maxdepth 1 -name "slurm-${job}_*.out" | wc -l)
+  ((logs == elements)) || fail "$logs logs of array $job for $elements elements"
+  exited=$(grep -c "_job_complete: JobId=${job}_[0-9]*([0-9]*) WEXITSTATUS 0\$" \
+    "$cluster/slurmctld.log" || true)
+  ((exited == elements)) || fail "$exited elements of array $job of $elements exited with status 0"
+}
+
+# The recipe's array: one task per element, merged by its dependent job.
+check_array "$(cat array_job)" 1
 check_against_reference "$work/OUT"
-echo "slurm: $n array elements merged equal to the -j 1 run's"
+
+# The array of ranges, merged here.
+check_array "$(cat ranges_job)" 3
+marsupial campaign merge OUT3
+check_against_reference "$work/OUT3"
+echo "slurm: $n tasks in $n array elements, and in ranges of 3, merged equal to the -j 1 run's"
