@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The Slurm recipe of docs/campaigns.md on a private one-node cluster: munged with its own key and
 # socket, slurmctld and slurmd (Debian's packages) with their own slurm.conf, ports and state under
-# the build folder. The small campaign goes out as a job array of docs/campaign.sbatch, one
-# element per task, and is merged by a dependent job; one result per element, and a table equal
-# to the reference `campaign run -j 1`'s. The daemons are stopped however the test ends.
+# the build folder. The small campaign goes out as the document's job array of
+# docs/campaign.sbatch, one element per task, merged by a dependent job, and beside it as an array
+# of ranges of three tasks; each element's log and exit status, one result per task, and a table
+# equal to the reference `campaign run -j 1`'s. The daemons are stopped however the test ends.
 #
 # usage: campaign_slurm_test.sh BINARY_DIR SOURCE_DIR
 set -euo pipefail
@@ -21,12 +22,14 @@ recipe_timeout_s=120
 for tool in munged mungekey slurmctld slurmd sbatch sinfo squeue scancel python3; do
   command -v "$tool" >/dev/null || fail "$tool is not installed (scripts/setup installs it)"
 done
-(($(id -u) == 0)) || fail "slurmd runs jobs as root only: run this test as root (CI does)"
+(($(id -u) == 0)) || fail "slurmd must run as root: run this test as root (the CI container does)"
 ((${#socket} < 108)) || fail "$socket: longer than a Unix socket path may be"
 # docs/campaigns.md shows the script the test runs.
-shown=$(doc_block '<!-- docs/campaign.sbatch, compared with the file by tests/campaign/campaign_slurm_test.sh. -->')
-[ "$shown" = "$(cat "$source_dir/docs/campaign.sbatch")" ] ||
-  fail "docs/campaigns.md shows another script than docs/campaign.sbatch: $(diff <(echo "$shown") "$source_dir/docs/campaign.sbatch")"
+script=$source_dir/docs/campaign.sbatch
+shown=$(doc_block \
+  '<!-- docs/campaign.sbatch, compared with the file by tests/campaign/campaign_slurm_test.sh. -->')
+[ "$shown" = "$(cat "$script")" ] ||
+  fail "docs/campaigns.md shows another script than $script: $(diff <(echo "$shown") "$script")"
 
 # Daemons a killed earlier run of this test left behind: those whose command line names its folder.
 for pid_file in "$cluster"/*.pid; do
@@ -41,7 +44,7 @@ make_recipe_folder "$work"
 mkdir -p "$cluster/munge" "$cluster/state" "$cluster/spool"
 chmod 700 "$cluster/state" "$cluster/spool"
 chmod 755 "$cluster/munge"
-ln -s "$source_dir/docs/campaign.sbatch" "$work/campaign.sbatch"
+ln -s "$script" "$work/campaign.sbatch"
 
 munged_pid=""
 slurmctld_pid=""
@@ -51,7 +54,7 @@ ranges_pid=""
 
 print_logs() {
   local log
-  for log in "$cluster"/*.log "$cluster"/*.out "$work"/slurm-*.out "$work"/recipe.log "$work"/ranges.log; do
+  for log in "$cluster"/*.log "$cluster"/*.out "$work"/slurm-*.out "$work"/{recipe,ranges}.log; do
     [ -f "$log" ] || continue
     echo "--- $log"
     tail -n 60 "$log"
@@ -75,7 +78,8 @@ stop() {
 job_steps() {
   local pid
   for pid in $(pgrep -x slurmstepd || true); do
-    if { tr '\0' '\n' <"/proc/$pid/environ"; } 2>/dev/null | grep -qxF "SLURM_CONF=$SLURM_CONF"; then
+    if { tr '\0' '\n' <"/proc/$pid/environ"; } 2>/dev/null |
+      grep -qxF "SLURM_CONF=$SLURM_CONF"; then
       echo "$pid"
     fi
   done
@@ -134,15 +138,18 @@ munged --foreground --socket="$socket" --key-file="$cluster/munge/munge.key" \
 munged_pid=$!
 wait_for "munged's socket $socket" test -S "$socket"
 
-# slurm.conf: one node on 127.0.0.1 with two CPUs, no cgroups, no accounting, free ports.
-free_port() {
-  python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'
-}
+# slurm.conf: one node on 127.0.0.1 with two CPUs, no cgroups, no accounting, two free ports.
+read -r slurmctld_port slurmd_port < <(python3 -c '
+import socket
+sockets = [socket.socket() for _ in range(2)]
+for s in sockets:
+    s.bind(("127.0.0.1", 0))
+print(*(s.getsockname()[1] for s in sockets))')
 cat >"$SLURM_CONF" <<EOF
 ClusterName=marsupialtest
 SlurmctldHost=$(hostname -s)(127.0.0.1)
-SlurmctldPort=$(free_port)
-SlurmdPort=$(free_port)
+SlurmctldPort=$slurmctld_port
+SlurmdPort=$slurmd_port
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
@@ -183,8 +190,10 @@ echo "--- the cluster is up (${SECONDS} s)"
 block=$(doc_block '<!-- Run by tests/campaign/campaign_slurm_test.sh. -->')
 recipe=$(sed -e 's/^job=$(sbatch /job=$(sbatch --mem=1G /' \
   -e 's/^sbatch --dependency=/sbatch --wait --dependency=/' <<<"$block")
-grep -q -- '--mem=1G' <<<"$recipe" || fail "docs/campaigns.md: the recipe has no 'job=\$(sbatch ' line"
-grep -q -- '--wait' <<<"$recipe" || fail "docs/campaigns.md: the recipe has no 'sbatch --dependency=' line"
+grep -q -- '--mem=1G' <<<"$recipe" ||
+  fail "docs/campaigns.md: the Slurm recipe has no 'job=\$(sbatch ' line"
+grep -q -- '--wait' <<<"$recipe" ||
+  fail "docs/campaigns.md: the Slurm recipe has no 'sbatch --dependency=' line"
 cd "$work"
 printf '%s\necho "$job" >array_job\n' "$recipe" >recipe.sh
 echo "--- $work/recipe.sh"
@@ -226,7 +235,8 @@ check_array() {
   ((logs == elements)) || fail "$logs logs of array $job for $elements elements"
   exited=$(grep -c "_job_complete: JobId=${job}_[0-9]*([0-9]*) WEXITSTATUS 0\$" \
     "$cluster/slurmctld.log" || true)
-  ((exited == elements)) || fail "$exited elements of array $job of $elements exited with status 0"
+  ((exited == elements)) ||
+    fail "$exited of the $elements elements of array $job exited with status 0"
 }
 
 # The recipe's array: one task per element, merged by its dependent job.
