@@ -18,6 +18,7 @@ campaign=$1
 out=$2
 per_element=$3
 shift 3
+: "${SLURM_ARRAY_TASK_ID:?is not set: submit the script as a job array (sbatch --array=0-M)}"
 n=$(marsupial campaign list "$campaign" "$@" | awk 'NR == 1 {print $1}')
 first=$((SLURM_ARRAY_TASK_ID * per_element))
 last=$((first + per_element - 1))
