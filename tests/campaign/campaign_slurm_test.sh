@@ -170,8 +170,10 @@ SwitchType=switch/none
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 ReturnToService=2
-# A finished job is forgotten after 4 s, so that sbatch --wait polls every 2 s.
+# A finished job is forgotten after 4 s, so that sbatch --wait polls every 2 s; pending jobs are
+# tried every second, so that a freed CPU takes the next element within a second, not 3.
 MinJobAge=4
+SchedulerParameters=sched_interval=1
 NodeName=localhost NodeAddr=127.0.0.1 CPUs=2 RealMemory=1024 State=UNKNOWN
 PartitionName=test Nodes=localhost Default=YES MaxTime=INFINITE State=UP
 EOF
