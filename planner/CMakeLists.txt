@@ -4,6 +4,7 @@ find_package(Ceres REQUIRED)
 # OMPL and Ceres stay inside src/: the public headers speak Eigen and marsupial types only.
 marsupial_module(planner
   SOURCES
+    src/corner_stops.cpp
     src/drivable_field.cpp
     src/feasibility.cpp
     src/field_bounds.cpp

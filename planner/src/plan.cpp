@@ -16,6 +16,7 @@
 #include "marsupial/maps/clearance.hpp"
 #include "marsupial/planner/tether_search.hpp"
 
+#include "corner_stops.hpp"
 #include "drivable_field.hpp"
 #include "law_timing.hpp"
 #include "length_repair.hpp"
@@ -585,6 +586,7 @@ PlanResult Plan(const Scenario& scenario,
 
   // Densify: tether lengths interpolated linearly, as the motion check assumed.
   Trajectory input;
+  std::vector<std::size_t> corners;  // The search path's inner states.
   {
     const StateCache& cache = states;
     std::vector<StateCheck> states;
@@ -609,21 +611,24 @@ PlanResult Plan(const Scenario& scenario,
         }
         input.points.push_back(p);
       }
+      if (i + 1 < states.size()) corners.push_back(input.points.size() - 1);
     }
   }
   const MotionLimits limits = MakeMotionLimits(scenario.robot);
   input.dt = TimeAtLimits(input.points, limits);
+  // The sampled path as flown: held at its corners, so that its law keeps to the checked motions.
+  const Trajectory sampled = StopAtCorners(input, corners, limits.min_dt);
   const double start_yaw = scenario.start.yaw_WG;
-  std::vector<PlannedWaypoint> input_waypoints = ToWaypoints(input, start_yaw, scenario.robot);
+  std::vector<PlannedWaypoint> input_waypoints = ToWaypoints(sampled, start_yaw, scenario.robot);
   const VerifyReport input_report =
       VerifyPath(ToVerify(input_waypoints), world.obstacles, verify_options, &world.field);
-  result.before = Figures(input, input_report);
+  result.before = Figures(sampled, input_report);
   result.after = result.before;
   result.planning_time_s = Seconds(t_start);
 
   // Optimise and keep the result only when it passes both checks and is no worse.
   const auto t_optimize = Clock::now();
-  Trajectory output = input;
+  Trajectory output = sampled;
   std::vector<PlannedWaypoint> output_waypoints = input_waypoints;
   VerifyReport output_report = input_report;
   if (scenario.optimizer.enabled && input.points.size() >= 3) {

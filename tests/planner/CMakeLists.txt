@@ -50,3 +50,7 @@ marsupial_test(planner_robust_tether_sweep_test SOURCES robust_tether_sweep_test
 marsupial_test(planner_length_repair_test SOURCES length_repair_test.cpp DEPS marsupial::planner
                LABEL unit)
 target_include_directories(planner_length_repair_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
+
+marsupial_test(planner_corner_stops_test SOURCES corner_stops_test.cpp DEPS marsupial::planner
+               LABEL unit)
+target_include_directories(planner_corner_stops_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
