@@ -1,18 +1,24 @@
 find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
 
-# The report front end (report/) bundled by esbuild and embedded in the library, so a report
-# can be written from any folder. The npm modules come from scripts/setup.
+# The report front ends (report/: the run report and the campaign report) bundled by esbuild and
+# embedded in the library, so a report can be written from any folder. The npm modules come from
+# scripts/setup.
 set(report_dir ${PROJECT_SOURCE_DIR}/report)
 set(report_bundle ${CMAKE_CURRENT_BINARY_DIR}/report_bundle.js)
+set(campaign_report_bundle ${CMAKE_CURRENT_BINARY_DIR}/campaign_report_bundle.js)
 set(report_assets ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp)
 add_custom_command(
-  OUTPUT ${report_bundle} ${report_assets}
+  OUTPUT ${report_bundle} ${campaign_report_bundle} ${report_assets}
   COMMAND ${CMAKE_COMMAND} -DREPORT_DIR=${report_dir} -DBUNDLE=${report_bundle}
-          -DOUTPUT=${report_assets} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/bundle_report.cmake
+          -DCAMPAIGN_BUNDLE=${campaign_report_bundle} -DOUTPUT=${report_assets}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/bundle_report.cmake
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/bundle_report.cmake
           ${report_dir}/package-lock.json
           ${report_dir}/src/main.js
+          ${report_dir}/src/campaign.js
+          ${report_dir}/src/box_plot.js
+          ${report_dir}/src/dom.js
           ${report_dir}/src/style.css
           ${report_dir}/src/template.html
   COMMENT "Bundling the report front end (report/) with esbuild"

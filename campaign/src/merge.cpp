@@ -1,4 +1,4 @@
-// MergeCampaignFolder: results.csv and the OMPL benchmark logs from the task results.
+// MergeCampaignFolder: results.csv, the OMPL benchmark logs and the report from the task results.
 #include "marsupial/campaign/merge.hpp"
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include "marsupial/campaign/campaign_report.hpp"
 #include "marsupial/eval/build_info.hpp"
 #include "marsupial/mission/atomic_file.hpp"
 
@@ -209,6 +210,8 @@ MergeSummary MergeCampaignFolder(const fs::path& dir) {
     WriteFileAtomically(path, FormatOmplLog(folder, map, query, host, date));
     summary.logs.push_back(path);
   }
+  summary.report = dir / "report.html";
+  WriteFileAtomically(summary.report, RenderCampaignReport(folder));
   return summary;
 }
 

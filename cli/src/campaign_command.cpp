@@ -59,10 +59,11 @@ std::string Summary(const campaign::MergeSummary& merged) {
     total += count;
     counts += fmt::format("{}{} {}", counts.empty() ? "" : ", ", count, status);
   }
-  return fmt::format("{} tasks: {}; {} and {} OMPL logs in {}\n",
+  return fmt::format("{} tasks: {}; {}, {} and {} OMPL logs in {}\n",
                      total,
                      counts,
                      merged.csv.string(),
+                     merged.report.string(),
                      merged.logs.size(),
                      merged.csv.parent_path().append("ompl").string());
 }
@@ -202,7 +203,7 @@ void AddCampaignCommand(CLI::App& app, CommandStatus& status) {
 
   auto merge = std::make_shared<CampaignFlags>();
   CLI::App* merge_cmd = cmd->add_subcommand(
-      "merge", "write DIR/results.csv and DIR/ompl/*.log from the task results");
+      "merge", "write DIR/results.csv, DIR/report.html and DIR/ompl/*.log from the task results");
   merge_cmd->add_option("dir", merge->output, "campaign folder")->required();
   merge_cmd->callback([merge, &status] { status.code = RunMerge(*merge); });
 

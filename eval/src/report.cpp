@@ -50,9 +50,12 @@ std::string EscapeScriptJson(std::string_view json) {
 
 }  // namespace
 
-std::string RenderReportHtml(std::string_view title, std::string_view data_json) {
+std::string RenderReportHtml(std::string_view title,
+                             std::string_view data_json,
+                             ReportPage front_end) {
   const std::string_view page = internal::ReportTemplate();
-  const std::string bundle = internal::ReportBundle();
+  const std::string bundle = front_end == ReportPage::kCampaign ? internal::CampaignReportBundle()
+                                                                : internal::ReportBundle();
   const std::string slots[][2] = {
       {"@MARSUPIAL_TITLE@", EscapeHtml(title)},
       {"@MARSUPIAL_DATA@", EscapeScriptJson(data_json)},

@@ -4,6 +4,7 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import uPlot from 'uplot';
 import uplotCss from 'uplot/dist/uPlot.min.css';
 
+import { addStyle, element, table } from './dom.js';
 import reportCss from './style.css';
 
 const kBackground = 0xf4f5f7;
@@ -11,20 +12,6 @@ const kBackground = 0xf4f5f7;
 // What the page exposes for tests and scripts: the drawn canvases by name, and any failure.
 const state = { ready: false, error: null, views: {}, graphs: {}, time: 0 };
 window.marsupialReport = state;
-
-function element(tag, attributes = {}, children = []) {
-  const node = document.createElement(tag);
-  for (const [key, value] of Object.entries(attributes)) {
-    if (key === 'text') node.textContent = value;
-    else node.setAttribute(key, value);
-  }
-  for (const child of children) node.appendChild(child);
-  return node;
-}
-
-function addStyle(css) {
-  document.head.appendChild(element('style', { text: css }));
-}
 
 // Points stored flat as [x0, y0, z0, x1, ...].
 function pointCount(flat) {
@@ -338,15 +325,9 @@ function buildGraph(graph, container, getTime) {
 }
 
 function buildTables(tables, container) {
-  for (const table of tables || []) {
-    container.appendChild(element('h3', { text: table.title }));
-    const head = element('tr', {}, table.columns.map((c) => element('th', { text: c })));
-    const rows = table.rows.map((row) =>
-      element('tr', {}, row.map((cell) => element('td', { text: cell === null ? '' : String(cell) }))),
-    );
-    container.appendChild(
-      element('table', { class: 'metrics' }, [element('thead', {}, [head]), element('tbody', {}, rows)]),
-    );
+  for (const t of tables || []) {
+    container.appendChild(element('h3', { text: t.title }));
+    container.appendChild(table(t.columns, t.rows, { class: 'metrics' }));
   }
 }
 

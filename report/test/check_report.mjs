@@ -1,13 +1,9 @@
 // Opens a report.html in headless Chromium and checks that it draws: no console error, no network
 // request, the 3D and top views and every graph not blank; saves a screenshot.
 // Usage: node check_report.mjs REPORT.html SCREENSHOT.png [--graphs id,id,...] [--views id,id,...]
-import fs from 'node:fs';
-import os from 'node:os';
-import path from 'node:path';
 import process from 'node:process';
-import { pathToFileURL } from 'node:url';
 
-import puppeteer from 'puppeteer-core';
+import { withReport } from './browser.mjs';
 
 function parseArguments(argv) {
   const options = { graphs: [], views: ['view3d', 'viewtop'], positional: [] };
@@ -56,69 +52,28 @@ function measureCanvases() {
 
 async function main() {
   const options = parseArguments(process.argv.slice(2));
-  const executablePath = process.env.MARSUPIAL_CHROMIUM || '/usr/bin/chromium';
-  if (!fs.existsSync(executablePath)) throw new Error(`${executablePath} not found: run scripts/setup`);
-  const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'marsupial-chromium-'));
   const problems = [];
-  const browser = await puppeteer.launch({
-    executablePath,
-    headless: true,
-    userDataDir: profile,
-    args: [
-      '--headless',
-      '--no-sandbox',
-      '--disable-gpu',
-      '--enable-unsafe-swiftshader',
-      '--disable-background-networking',
-      '--disable-component-update',
-      '--disable-sync',
-      '--no-first-run',
-    ],
-  });
-  try {
-    const page = await browser.newPage();
-    await page.setViewport({ width: 1400, height: 1000 });
-    page.on('console', (message) => {
-      if (message.type() === 'error') problems.push(`console error: ${message.text()}`);
-    });
-    page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
-    await page.setRequestInterception(true);
-    page.on('request', (request) => {
-      const url = request.url();
-      if (url.startsWith('file:') || url.startsWith('data:') || url.startsWith('blob:')) {
-        request.continue();
-      } else {
-        problems.push(`network request: ${url}`);
-        request.abort();
-      }
-    });
-    const started = Date.now();
-    await page.goto(pathToFileURL(path.resolve(options.report)).href, { waitUntil: 'load' });
-    await page.waitForFunction(
-      () => window.marsupialReport && (window.marsupialReport.ready || window.marsupialReport.error),
-      { timeout: 120000 },
-    );
-    const measured = await page.evaluate(measureCanvases);
+  const started = Date.now();
+  const measured = await withReport(options.report, problems, async (page) => {
+    const result = await page.evaluate(measureCanvases);
     await page.screenshot({ path: options.screenshot, fullPage: true });
-    measured.seconds = (Date.now() - started) / 1000;
+    return result;
+  });
+  measured.seconds = (Date.now() - started) / 1000;
 
-    if (measured.error) problems.push(`report failed: ${measured.error}`);
-    for (const id of options.views) {
-      const view = measured.views[id];
-      if (!view) problems.push(`view ${id} missing`);
-      else if (view.drawn < 500) problems.push(`view ${id} blank (${view.drawn} pixels drawn)`);
-    }
-    for (const id of options.graphs) {
-      const graph = measured.graphs[id];
-      if (!graph) problems.push(`graph ${id} missing`);
-      else if (graph.drawn < 100) problems.push(`graph ${id} blank (${graph.drawn} coloured pixels)`);
-    }
-    if (measured.tables < 1) problems.push('no metrics table');
-    console.log(JSON.stringify({ ...measured, screenshot: options.screenshot, problems }, null, 1));
-  } finally {
-    await browser.close();
-    fs.rmSync(profile, { recursive: true, force: true });
+  if (measured.error) problems.push(`report failed: ${measured.error}`);
+  for (const id of options.views) {
+    const view = measured.views[id];
+    if (!view) problems.push(`view ${id} missing`);
+    else if (view.drawn < 500) problems.push(`view ${id} blank (${view.drawn} pixels drawn)`);
   }
+  for (const id of options.graphs) {
+    const graph = measured.graphs[id];
+    if (!graph) problems.push(`graph ${id} missing`);
+    else if (graph.drawn < 100) problems.push(`graph ${id} blank (${graph.drawn} coloured pixels)`);
+  }
+  if (measured.tables < 1) problems.push('no metrics table');
+  console.log(JSON.stringify({ ...measured, screenshot: options.screenshot, problems }, null, 1));
   if (problems.length) {
     for (const problem of problems) console.error(`check_report: ${problem}`);
     process.exit(1);

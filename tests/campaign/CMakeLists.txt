@@ -1,6 +1,13 @@
+find_package(nlohmann_json REQUIRED)
+
 marsupial_test(campaign_campaign_file_test
   SOURCES campaign_file_test.cpp
   DEPS marsupial::campaign
+  LABEL unit)
+
+marsupial_test(campaign_campaign_report_test
+  SOURCES campaign_report_test.cpp
+  DEPS marsupial::campaign nlohmann_json::nlohmann_json
   LABEL unit)
 
 # Runs the built executable on a small campaign of the built-in worlds (about a minute).
@@ -29,3 +36,16 @@ add_test(NAME campaign_slurm_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_slurm_test.sh ${recipe_args})
 set_tests_properties(campaign_slurm_test PROPERTIES LABELS long TIMEOUT 300
                                                     FIXTURES_REQUIRED campaign_reference)
+
+# The campaign report in headless Chromium (report/test/check_campaign_report.mjs) against the
+# results.csv of a small plan-only campaign of the built-in worlds with one task left missing. Not
+# under the sanitizers (Node.js and Chromium are not instrumented).
+if(TARGET marsupial AND NOT MARSUPIAL_SANITIZE)
+  find_program(MARSUPIAL_NODE node REQUIRED)
+  add_test(NAME campaign_report_browser_test
+           COMMAND ${CMAKE_COMMAND} -DMARSUPIAL=$<TARGET_FILE:marsupial> -DNODE=${MARSUPIAL_NODE}
+                   -DCHECKER=${PROJECT_SOURCE_DIR}/report/test/check_campaign_report.mjs
+                   -DDIR=${CMAKE_CURRENT_BINARY_DIR}/report_browser
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/campaign_report_browser_test.cmake)
+  set_tests_properties(campaign_report_browser_test PROPERTIES LABELS long TIMEOUT 600)
+endif()

@@ -1,4 +1,4 @@
-// MergeCampaignFolder: every task's result gathered into results.csv and the OMPL benchmark logs.
+// MergeCampaignFolder: every task's result gathered into results.csv, OMPL logs and a report.
 #pragma once
 
 #include <filesystem>
@@ -39,10 +39,12 @@ std::string FormatOmplLog(const FolderResults& results,
 struct MergeSummary {
   std::filesystem::path csv;
   std::vector<std::filesystem::path> logs;
+  std::filesystem::path report;       ///< report.html (campaign_report.hpp).
   std::map<std::string, int> counts;  ///< Tasks by status name, `missing` included.
 };
 
-/// Writes `dir`/results.csv and `dir`/ompl/<map>.<query>.log (one per map and query).
+/// Writes `dir`/results.csv, `dir`/ompl/<map>.<query>.log (one per map and query) and
+/// `dir`/report.html (RenderCampaignReport).
 MergeSummary MergeCampaignFolder(const std::filesystem::path& dir);
 
 }  // namespace marsupial::campaign
