@@ -10,12 +10,15 @@ marsupial_test(campaign_campaign_report_test
   DEPS marsupial::campaign nlohmann_json::nlohmann_json
   LABEL unit)
 
-# Runs the built executable on a small campaign of the built-in worlds (about a minute).
+# Runs the built executable on a small campaign of the built-in worlds (about 20 s), and node on
+# report/test/check_campaign_report.mjs for its report.
+find_program(MARSUPIAL_NODE node REQUIRED)
 marsupial_test(campaign_run_test
   SOURCES campaign_run_test.cpp
   LABEL long
   TIMEOUT 600)
 add_dependencies(campaign_run_test marsupial)
+target_compile_definitions(campaign_run_test PRIVATE MARSUPIAL_NODE="${MARSUPIAL_NODE}")
 
 # The launcher recipes of docs/campaigns.md on the small campaign (xargs -P, GNU parallel, and a
 # Slurm job array on a private one-node cluster), each merged and compared with the table of one
@@ -41,7 +44,6 @@ set_tests_properties(campaign_slurm_test PROPERTIES LABELS long TIMEOUT 300
 # results.csv of a small plan-only campaign of the built-in worlds with one task left missing. Not
 # under the sanitizers (Node.js and Chromium are not instrumented).
 if(TARGET marsupial AND NOT MARSUPIAL_SANITIZE)
-  find_program(MARSUPIAL_NODE node REQUIRED)
   add_test(NAME campaign_report_browser_test
            COMMAND ${CMAKE_COMMAND} -DMARSUPIAL=$<TARGET_FILE:marsupial> -DNODE=${MARSUPIAL_NODE}
                    -DCHECKER=${PROJECT_SOURCE_DIR}/report/test/check_campaign_report.mjs

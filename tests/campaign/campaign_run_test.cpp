@@ -1,6 +1,6 @@
 // Tests of `marsupial campaign run` on the real binary: a small campaign of the built-in worlds
-// interrupted by SIGINT and resumed, a serial run that merges to the same table, and the OMPL
-// logs loaded by ompl_benchmark_statistics.
+// interrupted by SIGINT and resumed, a serial run that merges to the same table, the OMPL logs
+// loaded by ompl_benchmark_statistics, and the report checked in headless Chromium.
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -257,6 +257,24 @@ TEST_F(CampaignRun, OmplLogsLoadWithOneRunRowPerTaskEqualToTheTable) {
       }
     }
   }
+}
+
+// The merged report in headless Chromium (report/test/check_campaign_report.mjs): its rates,
+// boxes and failure rows agree with results.csv, the flown task's validated rate and simulated
+// figures included.
+TEST_F(CampaignRun, TheReportAgreesWithTheTableInABrowser) {
+  ASSERT_EQ(resumed_.status, 0) << resumed_.out;
+  const fs::path dir = scratch_ / "parallel";
+  const std::string checker = MARSUPIAL_SOURCE_DIR "/report/test/check_campaign_report.mjs";
+  const std::string plots =
+      "planning_time,uav_length,clearance_tether,sim_clearance_tether,catenary_deviation_max";
+  const auto check =
+      RunShell(std::string(MARSUPIAL_NODE) + " " + checker + " " + (dir / "report.html").string() +
+               " " + (dir / "results.csv").string() + " " + (scratch_ / "report.png").string() +
+               " --plots " + plots + " 2>&1");
+  ASSERT_EQ(check.status, 0) << check.out;
+  // The flown task's figures: a box over all maps and one for corridor, both of rrtstar.
+  EXPECT_NE(check.out.find("\"sim_clearance_tether\": 2"), std::string::npos) << check.out;
 }
 
 // One corridor task of `limits` under a 60 s search that only the time limit ends.
