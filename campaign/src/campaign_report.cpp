@@ -81,6 +81,7 @@ Json Samples(const FolderResults& results,
              std::string_view name,
              const std::string& map,
              const std::string& configuration) {
+  const std::string figure(name);
   Json values = Json::array();
   for (std::size_t i = 0; i < results.record.tasks.size(); ++i) {
     const FolderRecord::TaskEntry& task = results.record.tasks[i];
@@ -88,7 +89,7 @@ Json Samples(const FolderResults& results,
     if (task.configuration != configuration || (!map.empty() && task.map != map) || !result) {
       continue;
     }
-    const auto found = result->figures.find(std::string(name));
+    const auto found = result->figures.find(figure);
     if (found != result->figures.end() && std::isfinite(found->second)) {
       values.push_back(found->second);
     }

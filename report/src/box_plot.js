@@ -49,7 +49,16 @@ function ticks(lo, hi, count) {
 }
 
 function formatTick(v) {
-  return Math.abs(v) >= 1e4 || (Math.abs(v) < 1e-3 && v !== 0) ? v.toExponential(1) : String(+v.toPrecision(4));
+  const exponential = Math.abs(v) >= 1e4 || (Math.abs(v) < 1e-3 && v !== 0);
+  return exponential ? v.toExponential(1) : String(+v.toPrecision(4));
+}
+
+function line(x1, y1, x2, y2, stroke, attributes = {}) {
+  return svg('line', { x1, y1, x2, y2, stroke, ...attributes });
+}
+
+function text(x, y, content, attributes = {}) {
+  return svg('text', { x, y, 'text-anchor': 'middle', ...attributes }, content);
 }
 
 // One SVG of `plot` = {id, title, unit, groups: [{label, sublabel, color, values}]}. Each drawn box
@@ -61,6 +70,7 @@ export function drawBoxPlot(plot) {
   const height = 300;
   const width = Math.max(margin.left + margin.right + slot * plot.groups.length, 360);
   const plotHeight = height - margin.top - margin.bottom;
+  const bottom = height - margin.bottom;
 
   const drawn = stats.filter(Boolean);
   let lo = Math.min(...drawn.map((s) => Math.min(s.low, ...s.outliers)));
@@ -84,49 +94,45 @@ export function drawBoxPlot(plot) {
   root.appendChild(svg('rect', { x: 0, y: 0, width, height, fill: '#ffffff' }));
   // Axis, grid and tick labels (grey, so that only the boxes carry colour).
   for (const v of ticks(lo, hi, 5)) {
-    root.appendChild(
-      svg('line', { x1: margin.left, x2: width - margin.right, y1: y(v), y2: y(v), stroke: '#e3e6ea' }),
-    );
-    root.appendChild(
-      svg('text', { x: margin.left - 6, y: y(v) + 4, 'text-anchor': 'end', class: 'tick' }, formatTick(v)),
-    );
+    root.appendChild(line(margin.left, y(v), width - margin.right, y(v), '#e3e6ea'));
+    const label = { 'text-anchor': 'end', class: 'tick' };
+    root.appendChild(text(margin.left - 6, y(v) + 4, formatTick(v), label));
   }
-  root.appendChild(
-    svg('line', { x1: margin.left, x2: margin.left, y1: margin.top, y2: height - margin.bottom, stroke: '#9aa1ab' }),
-  );
+  root.appendChild(line(margin.left, margin.top, margin.left, bottom, '#9aa1ab'));
+  const middle = margin.top + plotHeight / 2;
   const yLabel = plot.unit ? `${plot.id} [${plot.unit}]` : plot.id;
-  root.appendChild(
-    svg(
-      'text',
-      { x: 14, y: margin.top + plotHeight / 2, transform: `rotate(-90 14 ${margin.top + plotHeight / 2})`, 'text-anchor': 'middle', class: 'axis-label' },
-      yLabel,
-    ),
-  );
+  root.appendChild(text(14, middle, yLabel, { transform: `rotate(-90 14 ${middle})`, class: 'axis-label' }));
 
   plot.groups.forEach((group, i) => {
     const cx = margin.left + slot * (i + 0.5);
     // A rule between groups of different sublabels (maps).
     if (i > 0 && group.sublabel !== plot.groups[i - 1].sublabel) {
       const x = margin.left + slot * i;
-      root.appendChild(svg('line', { x1: x, x2: x, y1: margin.top, y2: height - margin.bottom + 30, stroke: '#c4c9d0', 'stroke-dasharray': '3 3' }));
+      root.appendChild(line(x, margin.top, x, bottom + 30, '#c4c9d0', { 'stroke-dasharray': '3 3' }));
     }
-    const label = svg('text', { x: cx, y: height - margin.bottom + 16, 'text-anchor': 'middle', class: 'group-label' });
+    const label = text(cx, bottom + 16, null, { class: 'group-label' });
     label.appendChild(svg('tspan', { x: cx, dy: 0, fill: group.color }, group.label));
     if (group.sublabel) label.appendChild(svg('tspan', { x: cx, dy: 14 }, group.sublabel));
     root.appendChild(label);
     const s = stats[i];
     if (!s) {
-      root.appendChild(svg('text', { x: cx, y: margin.top + plotHeight / 2, 'text-anchor': 'middle', class: 'tick' }, '-'));
+      root.appendChild(text(cx, middle, '-', { class: 'tick' }));
       return;
     }
     const half = slot * 0.3;
+    const stroke = { 'stroke-width': 1.5 };
     const g = svg('g', { class: 'group' });
-    g.appendChild(svg('title', {}, `${group.label} ${group.sublabel || ''}: n ${s.n}, median ${s.median}, quartiles ${s.q1} to ${s.q3}`));
+    const name = `${group.label} ${group.sublabel || ''}`;
+    g.appendChild(svg('title', {}, `${name}: n ${s.n}, median ${s.median}, quartiles ${s.q1} to ${s.q3}`));
     // Whiskers and their caps.
-    for (const [from, to] of [[s.q1, s.low], [s.q3, s.high]]) {
-      g.appendChild(svg('line', { x1: cx, x2: cx, y1: y(from), y2: y(to), stroke: group.color, 'stroke-width': 1.5 }));
-      g.appendChild(svg('line', { x1: cx - half / 2, x2: cx + half / 2, y1: y(to), y2: y(to), stroke: group.color, 'stroke-width': 1.5 }));
+    for (const [from, to] of [
+      [s.q1, s.low],
+      [s.q3, s.high],
+    ]) {
+      g.appendChild(line(cx, y(from), cx, y(to), group.color, stroke));
+      g.appendChild(line(cx - half / 2, y(to), cx + half / 2, y(to), group.color, stroke));
     }
+    // The box, at least 2 px high so that equal quartiles still show.
     const top = y(s.q3);
     const boxHeight = Math.max(y(s.q1) - top, 2);
     g.appendChild(
@@ -145,9 +151,8 @@ export function drawBoxPlot(plot) {
         'data-median': s.median,
       }),
     );
-    g.appendChild(
-      svg('line', { class: 'median', x1: cx - half, x2: cx + half, y1: y(s.median), y2: y(s.median), stroke: group.color, 'stroke-width': 3 }),
-    );
+    const median = { class: 'median', 'stroke-width': 3 };
+    g.appendChild(line(cx - half, y(s.median), cx + half, y(s.median), group.color, median));
     for (const v of s.outliers) {
       g.appendChild(svg('circle', { cx, cy: y(v), r: 2.5, fill: 'none', stroke: group.color }));
     }

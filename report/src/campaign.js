@@ -4,7 +4,16 @@ import { drawBoxPlot } from './box_plot.js';
 import { addStyle, element, table } from './dom.js';
 import reportCss from './style.css';
 
-const kPalette = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e', '#17becf', '#8c564b', '#e377c2'];
+const kPalette = [
+  '#1f77b4',
+  '#d62728',
+  '#2ca02c',
+  '#9467bd',
+  '#ff7f0e',
+  '#17becf',
+  '#8c564b',
+  '#e377c2',
+];
 
 // What the page exposes for tests and scripts: the drawn plots by figure name, and any failure.
 const state = { ready: false, error: null, plots: {} };
@@ -30,7 +39,8 @@ function main() {
   for (const note of data.notes || []) root.appendChild(element('p', { class: 'note', text: note }));
 
   const rates = section('rates', 'Solved and validated, per map and configuration');
-  rates.appendChild(table(data.rates.columns, data.rates.rows, { class: 'metrics rates', id: 'rates-table' }));
+  const ratesTable = { class: 'metrics rates', id: 'rates-table' };
+  rates.appendChild(table(data.rates.columns, data.rates.rows, ratesTable));
   root.appendChild(rates);
 
   const colors = {};
@@ -38,12 +48,11 @@ function main() {
     colors[name] = kPalette[i % kPalette.length];
   });
   const plots = section('plots', 'Distributions');
-  plots.appendChild(
-    element('p', {
-      class: 'note',
-      text: 'Per configuration over all maps, then per map: boxes from the first to the third quartile, the median, whiskers to the furthest value within 1.5 interquartile ranges, dots beyond. Tasks without the figure (not solved, not flown) are left out; n is in each box\'s tooltip.',
-    }),
-  );
+  const note =
+    'Per configuration over all maps, then per map: boxes from the first to the third quartile, ' +
+    'the median, whiskers to the furthest value within 1.5 interquartile ranges, dots beyond. ' +
+    "Tasks without the figure (not solved, not flown) are left out; n is in each box's tooltip.";
+  plots.appendChild(element('p', { class: 'note', text: note }));
   const grid = element('div', { class: 'plots' });
   plots.appendChild(grid);
   for (const plot of data.plots || []) {

@@ -49,6 +49,10 @@ function median(values) {
   return (sorted[Math.floor(mid)] + sorted[Math.ceil(mid)]) / 2;
 }
 
+function close(a, b) {
+  return Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(b));
+}
+
 function unique(values) {
   return [...new Set(values)];
 }
@@ -66,7 +70,8 @@ function expectations(rows, plots) {
   }
   if (maps.length > 1) {
     for (const configuration of configurations) {
-      groups.push({ map: 'all maps', configuration, tasks: rows.filter((r) => r.configuration === configuration) });
+      const tasks = rows.filter((r) => r.configuration === configuration);
+      groups.push({ map: 'all maps', configuration, tasks });
     }
   }
   const rates = groups.map((g) => ({
@@ -80,7 +85,9 @@ function expectations(rows, plots) {
     boxes[id] = {};
     for (const g of groups) {
       const values = g.tasks.filter((r) => r[id] !== '' && r[id] !== undefined).map((r) => Number(r[id]));
-      if (values.length) boxes[id][`${g.configuration}/${g.map}`] = { n: values.length, median: median(values) };
+      if (values.length) {
+        boxes[id][`${g.configuration}/${g.map}`] = { n: values.length, median: median(values) };
+      }
     }
   }
   const failures = rows.filter((r) => r.status !== 'solved' && r.status !== 'validated').map((r) => r.key);
@@ -92,7 +99,9 @@ function expectations(rows, plots) {
 async function measurePage() {
   const report = window.marsupialReport;
   const cells = (id) =>
-    [...document.querySelectorAll(`#${id} tbody tr`)].map((tr) => [...tr.children].map((td) => td.textContent));
+    [...document.querySelectorAll(`#${id} tbody tr`)].map((tr) =>
+      [...tr.children].map((td) => td.textContent),
+    );
   const colouredPixels = async (svgNode) => {
     const image = new Image();
     const text = new XMLSerializer().serializeToString(svgNode);
@@ -132,12 +141,17 @@ async function measurePage() {
 function compare(measured, expected, problems) {
   // Rates: map, configuration, tasks, solved, solved %, flown, validated, validated %, failures.
   if (measured.rates.length !== expected.rates.length) {
-    problems.push(`rates table has ${measured.rates.length} rows, results.csv gives ${expected.rates.length}`);
+    const [got, want] = [measured.rates.length, expected.rates.length];
+    problems.push(`rates table has ${got} rows, results.csv gives ${want}`);
   }
   for (const want of expected.rates) {
     const row = measured.rates.find((r) => `${r[0]}/${r[1]}` === want.key);
     if (!row) problems.push(`rates table lacks ${want.key}`);
-    else if (Number(row[2]) !== want.tasks || Number(row[3]) !== want.solved || Number(row[6]) !== want.validated) {
+    else if (
+      Number(row[2]) !== want.tasks ||
+      Number(row[3]) !== want.solved ||
+      Number(row[6]) !== want.validated
+    ) {
       problems.push(`rates of ${want.key}: ${row.join(' | ')}; results.csv gives ${JSON.stringify(want)}`);
     }
   }
@@ -148,18 +162,24 @@ function compare(measured, expected, problems) {
       if (want > 0) problems.push(`plot ${id} missing (results.csv has ${want} groups with values)`);
       continue;
     }
-    if (plot.boxes.length !== want) problems.push(`plot ${id} has ${plot.boxes.length} boxes, results.csv gives ${want}`);
-    if (plot.drawn < 50 * want) problems.push(`plot ${id} blank (${plot.drawn} coloured pixels for ${want} boxes)`);
+    if (plot.boxes.length !== want) {
+      problems.push(`plot ${id} has ${plot.boxes.length} boxes, results.csv gives ${want}`);
+    }
+    if (plot.drawn < 50 * want) {
+      problems.push(`plot ${id} blank (${plot.drawn} coloured pixels for ${want} boxes)`);
+    }
     for (const box of plot.boxes) {
       const group = groups[box.group];
       if (!group) problems.push(`plot ${id}: box ${box.group} has no values in results.csv`);
-      else if (box.n !== group.n || Math.abs(box.median - group.median) > 1e-9 * Math.max(1, Math.abs(group.median))) {
-        problems.push(`plot ${id}, ${box.group}: n ${box.n}, median ${box.median}; results.csv: n ${group.n}, median ${group.median}`);
+      else if (box.n !== group.n || !close(box.median, group.median)) {
+        const csv = `n ${group.n}, median ${group.median}`;
+        problems.push(`plot ${id}, ${box.group}: n ${box.n}, median ${box.median}; results.csv: ${csv}`);
       } else if (!(box.width > 0)) problems.push(`plot ${id}, ${box.group}: box of width ${box.width}`);
     }
   }
   if (measured.failures.length !== expected.failures.length) {
-    problems.push(`failure table has ${measured.failures.length} rows, results.csv has ${expected.failures.length} failures`);
+    const [got, want] = [measured.failures.length, expected.failures.length];
+    problems.push(`failure table has ${got} rows, results.csv has ${want} failures`);
   }
   const listed = new Set(measured.failures.map((row) => row[1]));
   for (const key of expected.failures) {
@@ -182,7 +202,13 @@ async function main() {
   const boxes = Object.fromEntries(Object.entries(measured.plots).map(([id, p]) => [id, p.boxes.length]));
   console.log(
     JSON.stringify(
-      { seconds: (Date.now() - started) / 1000, rates: measured.rates.length, failures: measured.failures.length, boxes, problems },
+      {
+        seconds: (Date.now() - started) / 1000,
+        rates: measured.rates.length,
+        failures: measured.failures.length,
+        boxes,
+        problems,
+      },
       null,
       1,
     ),
