@@ -1,4 +1,4 @@
-// Tests of RenderReportHtml: the page carries the front end, the title and the data, safely.
+// Tests of RenderReportHtml: the page carries its front end, the title and the data, safely.
 #include "marsupial/eval/report.hpp"
 
 #include <string>
@@ -45,6 +45,21 @@ TEST(RenderReportHtml, SlotNamesInsideDataAreNotFilledAgain) {
   const std::string page = RenderReportHtml("@MARSUPIAL_DATA@", R"({"x":"@MARSUPIAL_BUNDLE@"})");
   EXPECT_NE(page.find("<title>@MARSUPIAL_DATA@</title>"), std::string::npos);
   EXPECT_NE(page.find(R"({"x":"@MARSUPIAL_BUNDLE@"})"), std::string::npos);
+}
+
+TEST(RenderReportHtml, EachPageCarriesItsOwnFrontEnd) {
+  const std::string run = RenderReportHtml("t", "{}", ReportPage::kRun);
+  const std::string campaign = RenderReportHtml("t", "{}", ReportPage::kCampaign);
+  // report/src/campaign.js without three.js and uPlot; report/src/main.js with its 3D view.
+  EXPECT_NE(campaign.find("marsupial campaign report:"), std::string::npos);
+  EXPECT_EQ(run.find("marsupial campaign report:"), std::string::npos);
+  EXPECT_NE(run.find("pos_3D"), std::string::npos);
+  EXPECT_EQ(campaign.find("pos_3D"), std::string::npos);
+  EXPECT_LT(campaign.size(), 50000u);
+  EXPECT_GT(run.size(), 100000u);
+  EXPECT_EQ(campaign.find("@MARSUPIAL_"), std::string::npos);
+  EXPECT_NE(campaign.find(R"(<script id="marsupial-data" type="application/json">{}</script>)"),
+            std::string::npos);
 }
 
 }  // namespace
