@@ -148,6 +148,7 @@ TEST(RobustLengths, NoDisplacedStateOfAPlanBreaksTheTetherRulesAndNominalPlansDo
     for (const bool robust : {true, false}) {
       Scenario s = q.scenario;
       s.planner.robust_lengths = robust;
+      s.planner.time_limit_s = 10.0;
       const PlanResult plan = Plan(s, world);
       if (plan.status != PlanStatus::kSolved) {
         std::printf("%s robust %d: %s (%s)\n",

@@ -43,7 +43,7 @@ struct EnumNames<StopRule> {
 /// The sampling planner's settings: the `planner` block of a scenario.
 struct PlannerConfig {
   PlannerKind planner = PlannerKind::kRrtStar;  ///< Which planner.
-  double time_limit_s = 10.0;                   ///< Wall-time limit [s], > 0.
+  double time_limit_s = 30.0;                   ///< Wall-time limit [s], > 0.
   StopRule stop_rule = StopRule::kConverged;    ///< When to stop before the time limit.
   int iterations = 5000;                        ///< Iterations for kIterations, >= 1.
   double convergence_ratio = 0.01;         ///< Relative cost improvement counted as progress, > 0.
