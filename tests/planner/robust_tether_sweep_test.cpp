@@ -149,6 +149,14 @@ TEST(RobustLengths, NoDisplacedStateOfAPlanBreaksTheTetherRulesAndNominalPlansDo
       Scenario s = q.scenario;
       s.planner.robust_lengths = robust;
       s.planner.time_limit_s = 10.0;
+      if (q.name == "teatro_wall" && robust) {
+        // Few lengths clear its wall over the tolerance ball: seed 0 finds a robust path after
+        // about 200,000 iterations (26 s), counted so that the plan is the same on any machine.
+        s.seed = 0;
+        s.planner.stop_rule = StopRule::kIterations;
+        s.planner.iterations = 210000;
+        s.planner.time_limit_s = 300.0;
+      }
       const PlanResult plan = Plan(s, world);
       if (plan.status != PlanStatus::kSolved) {
         std::printf("%s robust %d: %s (%s)\n",
@@ -180,7 +188,7 @@ TEST(RobustLengths, NoDisplacedStateOfAPlanBreaksTheTetherRulesAndNominalPlansDo
     }
   }
   EXPECT_GT(nominal_violations, 0);
-  EXPECT_GE(robust_solved, 3);
+  EXPECT_GE(robust_solved, 4);
   EXPECT_GE(nominal_solved, 3);
 }
 
