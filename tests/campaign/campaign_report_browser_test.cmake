@@ -42,6 +42,16 @@ if(NOT status EQUAL 0)
 endif()
 message(STATUS "screenshot: ${DIR}/report.png")
 
+# Fails the test unless the checker fails on PAGE against CSV with a message matching PATTERN.
+function(expect_check_fails page csv pattern what)
+  execute_process(
+    COMMAND ${NODE} ${CHECKER} ${page} ${csv} ${DIR}/broken.png --plots ${plots}
+    RESULT_VARIABLE status ERROR_VARIABLE errors)
+  if(status EQUAL 0 OR NOT errors MATCHES "${pattern}")
+    message(FATAL_ERROR "the check passed ${what}:\n${errors}")
+  endif()
+endfunction()
+
 # The check fails when results.csv has one failure fewer than the page (the missing task's row)...
 file(STRINGS ${out}/results.csv lines)
 set(fewer "")
@@ -57,22 +67,13 @@ if(NOT removed)
   message(FATAL_ERROR "results.csv has no missing task")
 endif()
 file(WRITE ${DIR}/fewer_failures.csv "${fewer}")
-execute_process(
-  COMMAND ${NODE} ${CHECKER} ${out}/report.html ${DIR}/fewer_failures.csv ${DIR}/broken.png
-          --plots ${plots}
-  RESULT_VARIABLE status ERROR_VARIABLE errors)
-if(status EQUAL 0 OR NOT errors MATCHES "failure table has [0-9]+ rows, results.csv has")
-  message(FATAL_ERROR "the check passed a results.csv without one failure row:\n${errors}")
-endif()
+expect_check_fails(${out}/report.html ${DIR}/fewer_failures.csv
+                   "failure table has [0-9]+ rows, results.csv has"
+                   "a results.csv without one failure row")
 
 # ... and when the page draws no box plots.
 file(READ ${out}/report.html page)
 string(REPLACE "\"plots\":[" "\"plots\":[],\"unplotted\":[" page "${page}")
 file(WRITE ${DIR}/no_plots.html "${page}")
-execute_process(
-  COMMAND ${NODE} ${CHECKER} ${DIR}/no_plots.html ${out}/results.csv ${DIR}/broken.png
-          --plots ${plots}
-  RESULT_VARIABLE status ERROR_VARIABLE errors)
-if(status EQUAL 0 OR NOT errors MATCHES "plot planning_time missing")
-  message(FATAL_ERROR "the check passed a page without box plots:\n${errors}")
-endif()
+expect_check_fails(${DIR}/no_plots.html ${out}/results.csv "plot planning_time missing"
+                   "a page without box plots")

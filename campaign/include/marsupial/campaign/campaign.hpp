@@ -74,7 +74,7 @@ struct Campaign {
   std::vector<PlannerSetup> configurations;
   std::vector<std::uint64_t> seeds{0};
   double time_limit_s = PlannerConfig{}.time_limit_s;  ///< planner.time_limit of every task [s].
-  bool fly = false;            ///< Fly and validate each solved plan.
+  bool fly = false;                                    ///< Fly and validate each solved plan.
   Keep keep = Keep::kResults;
   TaskLimits limits;
 };
