@@ -309,8 +309,14 @@ ob::PlannerPtr MakePlanner(const ob::SpaceInformationPtr& si, const SamplingProb
     }
     case PlannerKind::kPrmStar:
       return std::make_shared<og::PRMstar>(si);
-    case PlannerKind::kBitStar:
-      return std::make_shared<og::BITstar>(si);
+    case PlannerKind::kBitStar: {
+      // OMPL 1.5's pruning can remove a goal of the best solution when there are several goal
+      // states, and publishing that solution then dereferences it (ompl/ompl#949, fixed after
+      // 1.5 by #1070): 52 of 174 campaign queries crashed so.
+      auto planner = std::make_shared<og::BITstar>(si);
+      planner->setPruning(false);
+      return planner;
+    }
   }
   return nullptr;
 }

@@ -282,5 +282,24 @@ TEST(Plan, PlansTheCorridorBuiltinWorld) {
   EXPECT_TRUE(ClearOfTheObstacles(r.waypoints, scenario, world));
 }
 
+// BIT* over several goal states: OMPL 1.5's graph pruning crashed it here when it published a
+// solution whose goal it had pruned.
+TEST(Plan, PlansTheCorridorWithBitStarOverSeveralGoalStates) {
+  const maps::BuiltinWorld builtin =
+      maps::MakeBuiltinWorld("corridor", maps::DefaultBuiltinWorldDir());
+  const maps::World world = maps::LoadWorld(builtin.map_path, builtin.workspace);
+  Scenario scenario;
+  scenario.workspace = {builtin.workspace.min, builtin.workspace.max};
+  scenario.start.p_WG_xy = builtin.ugv_start.head<2>();
+  scenario.start.yaw_WG = builtin.ugv_start_yaw;
+  scenario.goal.p_WA = builtin.uav_goal;
+  scenario.planner.planner = PlannerKind::kBitStar;
+  scenario.planner.stop_rule = StopRule::kIterations;
+  scenario.planner.iterations = 2000;
+  const PlanResult r = Plan(scenario, world);
+  ASSERT_EQ(r.status, PlanStatus::kSolved) << r.reason;
+  EXPECT_TRUE(ClearOfTheObstacles(r.waypoints, scenario, world));
+}
+
 }  // namespace
 }  // namespace marsupial::planner
