@@ -268,15 +268,24 @@ TEST(Plan, FindsGoalConfigurationsWithTheUgvFarFromTheGoal) {
   EXPECT_TRUE(ClearOfTheObstacles(r.waypoints, scenario, world));
 }
 
+// The corridor built-in world's query on its world.
+struct CorridorQuery {
+  maps::BuiltinWorld builtin = maps::MakeBuiltinWorld("corridor", maps::DefaultBuiltinWorldDir());
+  maps::World world = maps::LoadWorld(builtin.map_path, builtin.workspace);
+  Scenario scenario = [this] {
+    Scenario s;
+    s.workspace = {builtin.workspace.min, builtin.workspace.max};
+    s.start.p_WG_xy = builtin.ugv_start.head<2>();
+    s.start.yaw_WG = builtin.ugv_start_yaw;
+    s.goal.p_WA = builtin.uav_goal;
+    return s;
+  }();
+};
+
 TEST(Plan, PlansTheCorridorBuiltinWorld) {
-  const maps::BuiltinWorld builtin =
-      maps::MakeBuiltinWorld("corridor", maps::DefaultBuiltinWorldDir());
-  const maps::World world = maps::LoadWorld(builtin.map_path, builtin.workspace);
-  Scenario scenario;
-  scenario.workspace = {builtin.workspace.min, builtin.workspace.max};
-  scenario.start.p_WG_xy = builtin.ugv_start.head<2>();
-  scenario.start.yaw_WG = builtin.ugv_start_yaw;
-  scenario.goal.p_WA = builtin.uav_goal;
+  const CorridorQuery q;
+  const Scenario& scenario = q.scenario;
+  const maps::World& world = q.world;
   const PlanResult r = Plan(scenario, world);
   ASSERT_EQ(r.status, PlanStatus::kSolved) << r.reason;
   EXPECT_TRUE(ClearOfTheObstacles(r.waypoints, scenario, world));
@@ -285,14 +294,9 @@ TEST(Plan, PlansTheCorridorBuiltinWorld) {
 // BIT* over several goal states: OMPL 1.5's graph pruning crashed it here when it published a
 // solution whose goal it had pruned.
 TEST(Plan, PlansTheCorridorWithBitStarOverSeveralGoalStates) {
-  const maps::BuiltinWorld builtin =
-      maps::MakeBuiltinWorld("corridor", maps::DefaultBuiltinWorldDir());
-  const maps::World world = maps::LoadWorld(builtin.map_path, builtin.workspace);
-  Scenario scenario;
-  scenario.workspace = {builtin.workspace.min, builtin.workspace.max};
-  scenario.start.p_WG_xy = builtin.ugv_start.head<2>();
-  scenario.start.yaw_WG = builtin.ugv_start_yaw;
-  scenario.goal.p_WA = builtin.uav_goal;
+  CorridorQuery q;
+  Scenario& scenario = q.scenario;
+  const maps::World& world = q.world;
   scenario.planner.planner = PlannerKind::kBitStar;
   scenario.planner.stop_rule = StopRule::kIterations;
   scenario.planner.iterations = 2000;
