@@ -619,9 +619,15 @@ PlanResult Plan(const Scenario& scenario,
   // The sampled path as flown: held at its corners, so that its law keeps to the checked motions.
   const Trajectory sampled = StopAtCorners(input, corners, limits.min_dt);
   const double start_yaw = scenario.start.yaw_WG;
+  const auto verify_waypoints = [&](const std::vector<PlannedWaypoint>& waypoints) {
+    return VerifyPath(ToVerify(waypoints), world.obstacles, verify_options, &world.field);
+  };
+  // The exact check of a trajectory as it is flown: timed, along its time law.
+  const auto verify_trajectory = [&](const Trajectory& t) {
+    return verify_waypoints(ToWaypoints(t, start_yaw, scenario.robot));
+  };
   std::vector<PlannedWaypoint> input_waypoints = ToWaypoints(sampled, start_yaw, scenario.robot);
-  const VerifyReport input_report =
-      VerifyPath(ToVerify(input_waypoints), world.obstacles, verify_options, &world.field);
+  const VerifyReport input_report = verify_waypoints(input_waypoints);
   result.before = Figures(sampled, input_report);
   result.after = result.before;
   result.planning_time_s = Seconds(t_start);
@@ -645,11 +651,7 @@ PlanResult Plan(const Scenario& scenario,
         scenario.optimizer.shortcut ? ShortcutTrajectory(input, checker, limits) : input;
     const auto find_violations = [&](const Trajectory& t) {
       std::vector<WaypointSpan> spans;
-      for (const Violation& v : VerifyPath(ToVerify(ToWaypoints(t, start_yaw, scenario.robot)),
-                                           world.obstacles,
-                                           verify_options,
-                                           &world.field)
-                                    .violations) {
+      for (const Violation& v : verify_trajectory(t).violations) {
         spans.push_back({.first = v.first_waypoint, .last = v.last_waypoint});
       }
       return spans;
@@ -690,8 +692,7 @@ PlanResult Plan(const Scenario& scenario,
       }
       const std::vector<PlannedWaypoint> candidate =
           ToWaypoints(*blended, start_yaw, scenario.robot);
-      const VerifyReport report =
-          VerifyPath(ToVerify(candidate), world.obstacles, verify_options, &world.field);
+      const VerifyReport report = verify_waypoints(candidate);
       const PathFigures figures = Figures(*blended, report);
       // Better: at least 1 % shorter in time or 0.05 less turning cost; never 1 % longer.
       const bool faster = figures.duration_s < 0.99 * result.before.duration_s;
@@ -737,14 +738,8 @@ PlanResult Plan(const Scenario& scenario,
   result.unknown_fraction = UnknownFraction(output, world.map);
 
   if (!output_report.ok()) {
-    const auto verify = [&](const Trajectory& t) {
-      return VerifyPath(ToVerify(ToWaypoints(t, start_yaw, scenario.robot)),
-                        world.obstacles,
-                        verify_options,
-                        &world.field);
-    };
-    const std::optional<RepairedPath> repaired =
-        RepairLengths(output, output_report, verify, {.max_length = options.max_tether_length});
+    const std::optional<RepairedPath> repaired = RepairLengths(
+        output, output_report, verify_trajectory, {.max_length = options.max_tether_length});
     if (repaired) {
       output = repaired->trajectory;
       output_waypoints = ToWaypoints(output, start_yaw, scenario.robot);

@@ -1,7 +1,7 @@
 // Draws a marsupial campaign report from the JSON blob embedded in report.html (schema:
 // docs/campaigns.md): success rates, box plots of the figures and the failures.
 import { drawBoxPlot } from './box_plot.js';
-import { addStyle, element, table } from './dom.js';
+import { addStyle, element, runPage, table } from './dom.js';
 import reportCss from './style.css';
 
 const kPalette = [
@@ -83,11 +83,4 @@ function main() {
   state.ready = true;
 }
 
-try {
-  main();
-} catch (error) {
-  state.error = String(error && error.stack ? error.stack : error);
-  console.error('marsupial campaign report:', error);
-  const app = document.getElementById('app');
-  if (app) app.appendChild(element('pre', { class: 'status failed', text: state.error }));
-}
+runPage(main, state, 'marsupial campaign report');

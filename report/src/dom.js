@@ -22,3 +22,15 @@ export function table(columns, rows, attributes = {}) {
   );
   return element('table', attributes, [element('thead', {}, [head]), element('tbody', {}, body)]);
 }
+
+// Runs a page's main; an error is kept in state.error for the browser tests and shown on the page.
+export function runPage(main, state, name) {
+  try {
+    main();
+  } catch (error) {
+    state.error = String(error && error.stack ? error.stack : error);
+    console.error(`${name}:`, error);
+    const app = document.getElementById('app');
+    if (app) app.appendChild(element('pre', { class: 'status failed', text: state.error }));
+  }
+}

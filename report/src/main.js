@@ -4,7 +4,7 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import uPlot from 'uplot';
 import uplotCss from 'uplot/dist/uPlot.min.css';
 
-import { addStyle, element, table } from './dom.js';
+import { addStyle, element, runPage, table } from './dom.js';
 import reportCss from './style.css';
 
 const kBackground = 0xf4f5f7;
@@ -450,11 +450,4 @@ function main() {
   state.ready = true;
 }
 
-try {
-  main();
-} catch (error) {
-  state.error = String(error && error.stack ? error.stack : error);
-  console.error('marsupial report:', error);
-  const app = document.getElementById('app');
-  if (app) app.appendChild(element('pre', { class: 'status failed', text: state.error }));
-}
+runPage(main, state, 'marsupial report');
