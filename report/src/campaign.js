@@ -83,4 +83,4 @@ function main() {
   state.ready = true;
 }
 
-runPage(main, state, 'marsupial campaign report');
+runPage(main, state, 'marsupial campaign report:');

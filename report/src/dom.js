@@ -24,12 +24,12 @@ export function table(columns, rows, attributes = {}) {
 }
 
 // Runs a page's main; an error is kept in state.error for the browser tests and shown on the page.
-export function runPage(main, state, name) {
+export function runPage(main, state, prefix) {
   try {
     main();
   } catch (error) {
     state.error = String(error && error.stack ? error.stack : error);
-    console.error(`${name}:`, error);
+    console.error(prefix, error);
     const app = document.getElementById('app');
     if (app) app.appendChild(element('pre', { class: 'status failed', text: state.error }));
   }

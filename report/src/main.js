@@ -450,4 +450,4 @@ function main() {
   state.ready = true;
 }
 
-runPage(main, state, 'marsupial report');
+runPage(main, state, 'marsupial report:');
