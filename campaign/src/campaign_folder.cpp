@@ -1,10 +1,15 @@
 // The campaign folder: campaign.json written, read back and checked against a campaign.
 #include "marsupial/campaign/campaign_folder.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
+#include <fcntl.h>
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include "marsupial/mission/atomic_file.hpp"
 #include "marsupial/mission/input_error.hpp"
@@ -140,6 +145,29 @@ fs::path TaskFolder(const fs::path& dir, const std::string& key) { return dir / 
 
 fs::path TaskResultPath(const fs::path& dir, const std::string& key) {
   return TaskFolder(dir, key) / "result.json";
+}
+
+fs::path ClaimFolder(const fs::path& dir, const std::string& token) {
+  return dir / "claims" / token;
+}
+
+bool ClaimTask(const fs::path& dir, const std::string& token, int index) {
+  const fs::path folder = ClaimFolder(dir, token);
+  fs::create_directories(folder);
+  const fs::path path = folder / std::to_string(index);
+  const int fd = open(path.c_str(), O_CREAT | O_EXCL | O_WRONLY, 0644);
+  if (fd >= 0) {
+    close(fd);
+    return true;
+  }
+  if (errno == EEXIST) return false;
+  throw std::runtime_error(
+      fmt::format("{}: cannot create the claim: {}", path.string(), std::strerror(errno)));
+}
+
+bool IsClaimed(const fs::path& dir, const std::string& token, int index) {
+  std::error_code ec;
+  return fs::exists(ClaimFolder(dir, token) / std::to_string(index), ec);
 }
 
 }  // namespace marsupial::campaign

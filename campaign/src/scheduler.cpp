@@ -1,4 +1,4 @@
-// RunCampaignTasks: index ranges per map, worker processes started, watched and stopped.
+// RunCampaignTasks: a range per map, shared by free workers, worker processes watched and stopped.
 #include "marsupial/campaign/scheduler.hpp"
 
 #include <chrono>
@@ -22,47 +22,82 @@ using Clock = std::chrono::steady_clock;
 
 constexpr auto kPollPeriod = std::chrono::milliseconds(20);
 constexpr double kProgressPeriodS = 0.5;
+constexpr auto kLookPeriod = std::chrono::milliseconds(250);  // for a range to share
 
+// A run of consecutive tasks of one map with at least one unfinished task.
 struct Range {
   int first = 0;
   int last = 0;
+  int workers = 0;  ///< Workers started on it in this run.
 };
+
+// A range is shared with one more worker while this many of its tasks are neither finished
+// nor claimed: below it, the newcomer's world build costs about what it saves.
+constexpr int kTasksToShare = 2;
 
 bool HasResult(const fs::path& dir, const Task& task) {
   std::error_code ec;
   return fs::exists(TaskResultPath(dir, task.key), ec);
 }
 
-// The unfinished tasks as index ranges of one map each, about 2 per worker in all.
-std::vector<Range> PendingRanges(const std::vector<Task>& tasks, const fs::path& dir, int jobs) {
-  std::vector<std::vector<int>> groups;  // pending indices, one group per run of one map
-  std::string map;
-  for (const Task& task : tasks) {
-    if (HasResult(dir, task)) continue;
-    if (groups.empty() || task.map != map) groups.emplace_back();
-    map = task.map;
-    groups.back().push_back(task.index);
-  }
-  std::size_t pending = 0;
-  for (const std::vector<int>& group : groups) pending += group.size();
-  const std::size_t per_range =
-      std::max<std::size_t>(1, (pending + 2 * jobs - 1) / (2 * static_cast<std::size_t>(jobs)));
+std::vector<Range> PendingRanges(const std::vector<Task>& tasks, const fs::path& dir) {
   std::vector<Range> ranges;
-  for (const std::vector<int>& group : groups) {
-    const std::size_t count = (group.size() + per_range - 1) / per_range;
-    for (std::size_t k = 0; k < count; ++k) {
-      const std::size_t begin = k * group.size() / count;
-      const std::size_t end = (k + 1) * group.size() / count;
-      ranges.push_back({group[begin], group[end - 1]});
+  bool pending = false;
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    if (i == 0 || tasks[i].map != tasks[i - 1].map) {
+      if (!ranges.empty() && !pending) ranges.pop_back();
+      ranges.push_back({tasks[i].index, tasks[i].index});
+      pending = false;
     }
+    ranges.back().last = tasks[i].index;
+    pending = pending || !HasResult(dir, tasks[i]);
   }
+  if (!ranges.empty() && !pending) ranges.pop_back();
   return ranges;
 }
 
-pid_t StartWorker(const std::vector<std::string>& command, const Range& range) {
+// Tasks of `range` that no worker has taken yet.
+int OpenTasks(const std::vector<Task>& tasks,
+              const fs::path& dir,
+              const std::string& token,
+              const Range& range) {
+  int open = 0;
+  for (int i = range.first; i <= range.last; ++i) {
+    if (!HasResult(dir, tasks[static_cast<std::size_t>(i)]) && !IsClaimed(dir, token, i)) ++open;
+  }
+  return open;
+}
+
+// The range a free worker takes: the largest one nobody works on yet, else the one with the
+// most open tasks, if it has enough to share; nullptr when none.
+Range* NextRange(std::vector<Range>& ranges,
+                 const std::vector<Task>& tasks,
+                 const fs::path& dir,
+                 const std::string& token) {
+  Range* best = nullptr;
+  int best_open = 0;
+  for (const bool fresh : {true, false}) {
+    for (Range& range : ranges) {
+      if ((range.workers == 0) != fresh) continue;
+      const int open = OpenTasks(tasks, dir, token, range);
+      if (open > best_open && (fresh || open >= kTasksToShare)) {
+        best = &range;
+        best_open = open;
+      }
+    }
+    if (best != nullptr) return best;
+  }
+  return nullptr;
+}
+
+pid_t StartWorker(const std::vector<std::string>& command,
+                  const Range& range,
+                  const std::string& token) {
   std::vector<std::string> args = command;
   args.emplace_back("--index");
   args.push_back(fmt::format("{}-{}", range.first, range.last));
+  args.emplace_back("--claim");
+  args.push_back(token);
   std::vector<char*> argv;
   for (std::string& arg : args) argv.push_back(arg.data());
   argv.push_back(nullptr);
@@ -122,17 +157,21 @@ ScheduleOutcome RunCampaignTasks(const std::vector<Task>& tasks,
                                  const fs::path& dir,
                                  const ScheduleOptions& options) {
   const auto start = Clock::now();
-  const std::vector<Range> ranges = PendingRanges(tasks, dir, std::max(1, options.jobs));
+  const std::string token = std::to_string(getpid());
+  std::error_code ec;
+  fs::remove_all(dir / "claims", ec);
+  std::vector<Range> ranges = PendingRanges(tasks, dir);
   ResultCounter counter(tasks, dir);
   ScheduleOutcome outcome;
   Progress& progress = outcome.progress;
   counter.Update(progress);
   progress.resumed = progress.done;
   std::map<pid_t, Range> running;
-  std::size_t next = 0;
+  bool starting = true;  // whether a free worker may find a range
+  auto next_look = Clock::now();
   bool stop_sent = false;
   auto last_report = Clock::now() - std::chrono::seconds(1);
-  while (next < ranges.size() || !running.empty()) {
+  while (starting || !running.empty()) {
     if (!stop_sent && ShouldStop(options.should_stop)) {
       for (const auto& [pid, range] : running) {
         kill(pid, options.stop_signal ? options.stop_signal() : SIGTERM);
@@ -140,18 +179,25 @@ ScheduleOutcome RunCampaignTasks(const std::vector<Task>& tasks,
       stop_sent = true;
       outcome.interrupted = true;
     }
-    while (!stop_sent && outcome.failure.empty() && next < ranges.size() &&
-           static_cast<int>(running.size()) < std::max(1, options.jobs)) {
-      running[StartWorker(options.worker_command, ranges[next])] = ranges[next];
-      ++next;
+    if (stop_sent || !outcome.failure.empty()) starting = false;
+    while (starting && static_cast<int>(running.size()) < std::max(1, options.jobs) &&
+           Clock::now() >= next_look) {
+      Range* range = NextRange(ranges, tasks, dir, token);
+      if (range == nullptr) {
+        next_look = Clock::now() + kLookPeriod;
+        if (running.empty()) starting = false;
+        break;
+      }
+      ++range->workers;
+      running[StartWorker(options.worker_command, *range, token)] = *range;
     }
-    if (stop_sent || !outcome.failure.empty()) next = ranges.size();
     int status = 0;
     for (pid_t pid = waitpid(-1, &status, WNOHANG); pid > 0; pid = waitpid(-1, &status, WNOHANG)) {
       const auto found = running.find(pid);
       if (found == running.end()) continue;
       const Range range = found->second;
       running.erase(found);
+      next_look = Clock::now();
       if (WIFEXITED(status) && WEXITSTATUS(status) == 0) continue;
       if (IsStopExit(status)) {
         outcome.interrupted = true;
@@ -173,6 +219,7 @@ ScheduleOutcome RunCampaignTasks(const std::vector<Task>& tasks,
     }
     std::this_thread::sleep_for(kPollPeriod);
   }
+  fs::remove_all(dir / "claims", ec);
   counter.Update(progress);
   progress.running = 0;
   progress.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();

@@ -29,6 +29,7 @@ struct CampaignFlags {
   std::string data;
   std::string output;
   std::string index;
+  std::string claim;
   std::string jobs = "1";
   bool quiet = false;
 };
@@ -93,6 +94,7 @@ ExitCode RunTask(const CampaignFlags& flags) {
       campaign::ParseIndexRange("--index", flags.index, static_cast<int>(loaded.tasks.size()));
   CheckOutputFolder("--output", flags.output);
   campaign::RunnerOptions options = StopOptions();
+  options.claim_token = flags.claim;
   if (!flags.quiet) {
     options.on_result = [](const campaign::Task& task, const campaign::TaskResult& result) {
       std::cout << fmt::format("{} {}: {}{}\n",
@@ -199,6 +201,8 @@ void AddCampaignCommand(CLI::App& app, CommandStatus& status) {
   task_cmd->add_option("--index", task->index, "I or I-J (from 0, inclusive)")->required();
   task_cmd->add_option("-o,--output", task->output, "campaign folder")->required();
   task_cmd->add_flag("--quiet", task->quiet, "print nothing per task");
+  task_cmd->add_option(
+      "--claim", task->claim, "run only tasks claimed under TOKEN in DIR/claims (campaign run)");
   task_cmd->callback([task, &status] { status.code = RunTask(*task); });
 
   auto merge = std::make_shared<CampaignFlags>();

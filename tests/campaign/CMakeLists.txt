@@ -5,6 +5,11 @@ marsupial_test(campaign_campaign_file_test
   DEPS marsupial::campaign
   LABEL unit)
 
+marsupial_test(campaign_scheduler_test
+  SOURCES scheduler_test.cpp
+  DEPS marsupial::campaign
+  LABEL unit)
+
 marsupial_test(campaign_campaign_report_test
   SOURCES campaign_report_test.cpp
   DEPS marsupial::campaign nlohmann_json::nlohmann_json

@@ -52,4 +52,14 @@ FolderRecord ReadCampaignFolder(const std::filesystem::path& dir);
 std::filesystem::path TaskFolder(const std::filesystem::path& dir, const std::string& key);
 std::filesystem::path TaskResultPath(const std::filesystem::path& dir, const std::string& key);
 
+/// The claims folder of one `campaign run`, named by its token: workers that share a range
+/// take its tasks one at a time there, so each task is run once.
+std::filesystem::path ClaimFolder(const std::filesystem::path& dir, const std::string& token);
+
+/// Claims task `index` under `token`; false when another worker of that run holds it.
+bool ClaimTask(const std::filesystem::path& dir, const std::string& token, int index);
+
+/// Whether task `index` is claimed under `token`.
+bool IsClaimed(const std::filesystem::path& dir, const std::string& token, int index);
+
 }  // namespace marsupial::campaign

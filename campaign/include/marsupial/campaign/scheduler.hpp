@@ -25,8 +25,8 @@ struct Progress {
 /// How the workers are started and watched.
 struct ScheduleOptions {
   int jobs = 1;  ///< Worker processes at a time, >= 1.
-  /// The command of one worker (`marsupial campaign run-task C.yaml -o DIR ...`); "--index I-J"
-  /// is appended.
+  /// The command of one worker (`marsupial campaign run-task C.yaml -o DIR ...`); "--index I-J
+  /// --claim TOKEN" is appended.
   std::vector<std::string> worker_command;
   StopCondition should_stop;  ///< When it asks, the workers are sent stop_signal().
   std::function<int()> stop_signal;
@@ -40,9 +40,11 @@ struct ScheduleOutcome {
   Progress progress;
 };
 
-/// Runs the tasks of campaign folder `dir` that have no result.json: contiguous index ranges
-/// of one map each (so a worker builds the map's world once), at most `jobs` at a time, each in
-/// a worker process. Precondition: PrepareCampaignFolder(dir, ...) passed for `tasks`.
+/// Runs the tasks of campaign folder `dir` that have no result.json on at most `jobs` worker
+/// processes. A worker takes the consecutive tasks of one map (so it builds the map's world
+/// once), the largest such range first; a worker left without a range of its own shares the one
+/// with the most open tasks, each task claimed by one worker (ClaimTask). Precondition:
+/// PrepareCampaignFolder(dir, ...) passed for `tasks`.
 ScheduleOutcome RunCampaignTasks(const std::vector<Task>& tasks,
                                  const std::filesystem::path& dir,
                                  const ScheduleOptions& options);

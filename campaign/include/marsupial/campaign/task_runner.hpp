@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "marsupial/campaign/campaign.hpp"
@@ -20,18 +21,23 @@ struct RunnerOptions {
   std::function<int()> stop_signal;
   /// Told each task that ends in this call.
   std::function<void(const Task& task, const TaskResult& result)> on_result;
+  /// When set, a task is run only after ClaimTask(dir, claim_token, index) succeeds, so several
+  /// workers of one `campaign run` can share a range.
+  std::string claim_token;
 };
 
 /// What a call did.
 struct RangeOutcome {
   int run = 0;      ///< Tasks that ended with a result in this call.
   int skipped = 0;  ///< Tasks already finished.
+  int claimed = 0;  ///< Tasks left to another worker that had claimed them.
   bool interrupted = false;
 };
 
 /// Runs tasks `first`..`last` (inclusive) of `tasks` (ListTasks(campaign)) into the campaign
-/// folder `dir`, after PrepareCampaignFolder. A task with a result.json is skipped; a task folder
-/// without one is removed and the task redone. The world of a map is built once for the
+/// folder `dir`, after PrepareCampaignFolder. A task with a result.json is skipped, and so is one
+/// another worker claimed under options.claim_token; a task folder without a result.json is
+/// removed and the task redone. The world of a map is built once for the
 /// consecutive tasks of that map. Each task runs pipeline::Run in a forked child process whose
 /// address space is limited to limits.memory, killed after TaskWallTimeLimit; a crash or a limit
 /// becomes the task's status with its reason. Throws InputError for a folder of another campaign.
