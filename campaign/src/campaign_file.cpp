@@ -21,6 +21,15 @@
 namespace marsupial::campaign {
 namespace {
 
+// "a.b", or "b" when `a` is empty.
+std::string Dotted(const std::string& a, const std::string& b) {
+  if (a.empty()) return b;
+  std::string out = a;
+  out += '.';
+  out += b;
+  return out;
+}
+
 namespace fs = std::filesystem;
 
 constexpr std::uint64_t kMinMemoryMib = 64;
@@ -91,11 +100,13 @@ class Reader {
     throw InputError(source_, LineOf(node), field, TextOf(node), rule);
   }
 
-  void CheckKeys(const YAML::Node& map, const std::string& prefix, std::set<std::string> known) {
+  void CheckKeys(const YAML::Node& map,
+                 const std::string& prefix,
+                 const std::set<std::string>& known) {
     std::set<std::string> seen;
     for (const auto& entry : map) {
       const std::string key = TextOf(entry.first);
-      const std::string field = prefix.empty() ? key : prefix + "." + key;
+      const std::string field = Dotted(prefix, key);
       if (!seen.insert(key).second) {
         throw InputError(source_, LineOf(entry.first), field, "", "is given twice");
       }
@@ -198,7 +209,7 @@ class Reader {
     std::set<std::string> seen;
     for (const auto& entry : node) {
       const std::string key = TextOf(entry.first);
-      const std::string path = prefix.empty() ? key : prefix + "." + key;
+      const std::string path = Dotted(prefix, key);
       if (!seen.insert(key).second) {
         throw InputError(source_, LineOf(entry.first), path, "", "is given twice");
       }
@@ -352,7 +363,7 @@ class Reader {
         Fail(set, field + ".set", "must be a map of planner.* and optimizer.* keys");
       Flatten(set, "", leaves);
       for (const auto& [path, value] : leaves) {
-        const std::string key = field + ".set." + path;
+        const std::string key = Dotted(Dotted(field, "set"), path);
         if (!path.starts_with("planner.") && !path.starts_with("optimizer.")) {
           Fail(value, key, "only planner.* and optimizer.* keys may be set");
         }
@@ -447,7 +458,7 @@ CampaignMap LoadDataFolderMap(const fs::path& data_dir, const std::string& name)
     for (const std::string& goal : ListReferenceKeys(goals)) {
       const std::string goal_name =
           goal.starts_with(name + "_") ? goal.substr(name.size() + 1) : goal;
-      map.queries.push_back({.name = start + "." + goal_name,
+      map.queries.push_back({.name = Dotted(start, goal_name),
                              .start = LoadReferenceStart(starts, start),
                              .goal = LoadReferenceGoal(goals, goal)});
     }

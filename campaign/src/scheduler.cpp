@@ -99,6 +99,7 @@ pid_t StartWorker(const std::vector<std::string>& command,
   args.emplace_back("--claim");
   args.push_back(token);
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (std::string& arg : args) argv.push_back(arg.data());
   argv.push_back(nullptr);
   std::fflush(nullptr);

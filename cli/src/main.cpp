@@ -21,7 +21,7 @@ int BadInput(const std::string& message) {
 
 // CLI11's parse errors in the form of every other input error: `<flag> = <value>: <rule>`.
 std::string ParseErrorLine(const CLI::ParseError& error) {
-  const std::string text = error.what();
+  std::string text = error.what();
   if (dynamic_cast<const CLI::RequiredError*>(&error) != nullptr) {
     const auto at = text.find(" is required");
     if (at != std::string::npos) return text.substr(0, at) + ": is required";
@@ -44,7 +44,8 @@ std::string ParseErrorLine(const CLI::ParseError& error) {
 
 // An exception from setting up the commands is a bug of this program, not bad input: it ends the
 // process.
-int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
+// NOLINTNEXTLINE(bugprone-exception-escape): as said above.
+int main(int argc, char** argv) {
   using marsupial::cli::ExitCode;
   CLI::App app{"marsupial: plan, simulate and evaluate tethered UAV-UGV robots", "marsupial"};
   app.set_version_flag("--version", std::string("marsupial ") + kVersion);

@@ -73,7 +73,7 @@ std::vector<double> TetherDisplacementBound(const TetherState& state,
   const int measured = std::min(count, kBoundFractions);
   std::vector<double> fractions(measured);
   for (int k = 0; k < measured; ++k) fractions[k] = static_cast<double>(k) / (measured - 1);
-  const std::vector<double> coarse = TetherDisplacementBound(state, tolerances, fractions);
+  std::vector<double> coarse = TetherDisplacementBound(state, tolerances, fractions);
   if (measured == count) return coarse;
   std::vector<double> bound(count);
   for (int k = 0; k < count; ++k) {

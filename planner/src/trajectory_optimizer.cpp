@@ -275,6 +275,7 @@ OptimizerOutcome Solve(const Trajectory& input,
   };
   const auto field_distance = [&](const Eigen::Vector3d& p) { return world.field.Distance(p); };
   std::vector<double> tether_fractions;
+  tether_fractions.reserve(TetherClearanceResidual::kPoints);
   for (int k = 0; k < TetherClearanceResidual::kPoints; ++k)
     tether_fractions.push_back(TetherClearanceResidual::Fraction(k));
   // The targets of the tether points of UGV (x, y) on ground z, UAV and length.

@@ -23,7 +23,8 @@ struct GridAllocator {
   using value_type = T;
   GridAllocator() = default;
   template <typename U>
-  GridAllocator(const GridAllocator<U>&) {}  // NOLINT(google-explicit-constructor)
+  // NOLINTNEXTLINE(google-explicit-constructor): allocators of T and U convert implicitly.
+  GridAllocator(const GridAllocator<U>&) {}
   T* allocate(std::size_t n) { return static_cast<T*>(AllocateGrid(n * sizeof(T))); }
   void deallocate(T* p, std::size_t n) { FreeGrid(p, n * sizeof(T)); }
   template <typename U>
