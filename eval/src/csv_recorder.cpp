@@ -12,7 +12,7 @@ const char* const kUgvCsvHeader =
     "t,x,y,z,yaw,vx,vy,yaw_rate,target_x,target_y,target_yaw,waypoint,tether_length,tether_rate,"
     "drum_angle,target_length,tension_uav,tension_drum,tether_contacts\n";
 const char* const kEventsCsvHeader = "t,event,waypoint,value,detail\n";
-const char* const kTetherCsvHeader = "t,joint,x,y,z,tension,on_drum\n";
+const char* const kTetherCsvHeader = "t,joint,x,y,z,tension,on_drum,rest_length\n";
 
 CsvRecorder::CsvRecorder(std::ostream& uav,
                          std::ostream& ugv,
@@ -102,14 +102,15 @@ void CsvRecorder::Tether(double t, const std::vector<sim::TetherJointRow>& joint
   std::string rows;
   for (std::size_t k = 0; k < joints.size(); ++k) {
     const sim::TetherJointRow& j = joints[k];
-    rows += fmt::format("{:.3f},{},{:.6f},{:.6f},{:.6f},{:.4f},{}\n",
+    rows += fmt::format("{:.3f},{},{:.6f},{:.6f},{:.6f},{:.4f},{},{:.6f}\n",
                         t,
                         k,
                         j.p_W.x(),
                         j.p_W.y(),
                         j.p_W.z(),
                         j.tension,
-                        j.on_drum ? 1 : 0);
+                        j.on_drum ? 1 : 0,
+                        j.rest_length);
   }
   Write(*tether_, rows);
 }

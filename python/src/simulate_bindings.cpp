@@ -144,16 +144,19 @@ py::dict EventSeries(const std::vector<sim::EventRow>& r) {
   return d;
 }
 
-// (frames, joints, 3) positions with NaN on the drum, the on_drum mask and the tensions.
+// (frames, joints, 3) positions with NaN on the drum, the on_drum mask, the tensions and the
+// rest lengths.
 py::dict TetherSeries(const MemoryRecorder& rows) {
   std::size_t joints = 0;
   for (const auto& frame : rows.tether) joints = std::max(joints, frame.size());
   const std::size_t frames = rows.tether.size();
   py::array_t<double> p = NewArray(frames, joints, 3);
   py::array_t<double> tension = NewArray(frames, joints);
+  py::array_t<double> rest = NewArray(frames, joints);
   py::array_t<bool> on_drum({static_cast<py::ssize_t>(frames), static_cast<py::ssize_t>(joints)});
   double* pp = p.mutable_data();
   double* tp = tension.mutable_data();
+  double* rp = rest.mutable_data();
   bool* dp = on_drum.mutable_data();
   constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
   for (const auto& frame : rows.tether) {
@@ -162,6 +165,7 @@ py::dict TetherSeries(const MemoryRecorder& rows) {
       const bool drum = !present || frame[j].on_drum;
       for (int k = 0; k < 3; ++k) *pp++ = drum ? kNan : frame[j].p_W[k];
       *tp++ = present ? frame[j].tension : kNan;
+      *rp++ = present ? frame[j].rest_length : kNan;
       *dp++ = drum;
     }
   }
@@ -170,6 +174,7 @@ py::dict TetherSeries(const MemoryRecorder& rows) {
   d["joints"] = p;
   d["on_drum"] = on_drum;
   d["tension"] = tension;
+  d["rest_length"] = rest;
   return d;
 }
 
@@ -299,7 +304,8 @@ void BindSimulate(py::module_& m) {
           "tether",
           [](const RunHandle& r) { return TetherSeries(*r.rows); },
           "tether.csv as arrays: t (F,), joints (F, J, 3) with NaN where on the drum, on_drum "
-          "(F, J), tension (F, J) [N]; joint 0 at the UAV.")
+          "(F, J), tension (F, J) [N], rest_length (F, J) [m] to the next joint; joint 0 at the "
+          "UAV.")
       .def_property_readonly(
           "scenario", [](const RunHandle& r) { return r.scenario; }, "The scenario flown.")
       .def_property_readonly(

@@ -485,14 +485,17 @@ void OdeTether::HangingJoints(std::vector<TetherJointState>* joints) const {
   const TetherLayout& layout = model_->layout;
   joints->clear();
   for (const Element& e : elements_) {
-    joints->push_back({NearEnd(e), ToEigen(e.feedback->f1).norm()});
+    joints->push_back({NearEnd(e), ToEigen(e.feedback->f1).norm(), e.length});
   }
+  // The element at the drum may span the next physical joint: it sits on the element's axis.
   const Element& last = elements_.back();
   const int next = last.joint + 1;
   if (next < static_cast<int>(layout.joint_arc.size()) &&
       layout.joint_arc[next] <= length_ + 1e-9) {
-    const Eigen::Vector3d p = NearEnd(last) + layout.element_lengths[last.joint] * Axis(last);
-    joints->push_back({p, ToEigen(drum_feedback_.f1).norm()});
+    const double first = layout.element_lengths[last.joint];
+    const Eigen::Vector3d p = NearEnd(last) + first * Axis(last);
+    joints->back().rest_length = first;
+    joints->push_back({p, ToEigen(drum_feedback_.f1).norm(), std::max(0.0, last.length - first)});
   }
 }
 

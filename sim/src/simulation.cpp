@@ -920,7 +920,9 @@ void Simulation::TetherJoints(std::vector<TetherJointRow>* joints) const {
   std::vector<TetherJointState> hanging;
   s.tether->HangingJoints(&hanging);
   joints->clear();
-  for (const TetherJointState& j : hanging) joints->push_back({j.p_W, j.tension, false});
+  for (const TetherJointState& j : hanging) {
+    joints->push_back({j.p_W, j.tension, false, j.rest_length});
+  }
   // The coiled rest: a helix about the drum axis (the UGV's y axis) below the outlet.
   const TetherLayout& layout = s.model.layout;
   const double radius = s.model.tether.helix_radius;
@@ -932,7 +934,8 @@ void Simulation::TetherJoints(std::vector<TetherJointRow>* joints) const {
     const Eigen::Vector3d p_G = centre_G + Eigen::Vector3d(-radius * std::sin(angle),
                                                            pitch * angle / (2.0 * kPi),
                                                            radius * std::cos(angle));
-    joints->push_back({UgvPointInWorld(s.ugv.p_WG, s.ugv.yaw, p_G), 0.0, true});
+    const double rest = k + 1 < layout.joint_arc.size() ? layout.element_lengths[k] : 0.0;
+    joints->push_back({UgvPointInWorld(s.ugv.p_WG, s.ugv.yaw, p_G), 0.0, true, rest});
   }
 }
 

@@ -39,6 +39,9 @@ struct TetherInit {
 struct TetherJointState {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< [m].
   double tension = 0.0;                           ///< Force carried through the joint [N].
+  /// Rest length of the tether from this joint to the next hanging one, or to the outlet for the
+  /// last [m].
+  double rest_length = 0.0;
 };
 
 /// The hanging tether between the UAV and the drum outlet. The simulator, each step: adds the

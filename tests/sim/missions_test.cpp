@@ -55,6 +55,7 @@ struct RunResult {
   std::vector<Eigen::Vector3d> uav;
   std::vector<Eigen::Vector3d> ugv;
   std::string events;
+  double stretch = 0.0;  // Largest |joint distance - rest length| of tether.csv [m].
 };
 
 // The x, y, z columns (1-3) of a CSV text with a header.
@@ -75,6 +76,39 @@ std::vector<Eigen::Vector3d> Positions(const std::string& csv) {
     points.push_back(p);
   }
   return points;
+}
+
+// Over every frame of a tether.csv text, the largest difference between the distance of two
+// consecutive hanging joints and the rest length the first one records [m].
+double LargestStretch(const std::string& csv) {
+  struct Row {
+    int joint = 0;
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    bool on_drum = false;
+    double rest = 0.0;
+  };
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "t,joint,x,y,z,tension,on_drum,rest_length");
+  double largest = 0.0;
+  Row previous;
+  bool have_previous = false;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::vector<std::string> cells;
+    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+    Row row{std::stoi(cells[1]),
+            Eigen::Vector3d(std::stod(cells[2]), std::stod(cells[3]), std::stod(cells[4])),
+            cells[6] == "1",
+            std::stod(cells[7])};
+    if (have_previous && row.joint == previous.joint + 1 && !row.on_drum && !previous.on_drum) {
+      largest = std::max(largest, std::abs((row.p - previous.p).norm() - previous.rest));
+    }
+    previous = row;
+    have_previous = true;
+  }
+  return largest;
 }
 
 double PathLength(const std::vector<Eigen::Vector3d>& points, int dims) {
@@ -177,6 +211,7 @@ RunResult Simulate(const Mission& mission,
   run.uav = Positions(uav.str());
   run.ugv = Positions(ugv.str());
   run.events = events.str();
+  run.stretch = LargestStretch(tether.str());
   return run;
 }
 
@@ -218,6 +253,12 @@ TEST_P(ScenarioTest, ReachesEveryTargetAlongTheWaypointPolyline) {
   ExpectPathWithinTightBounds(
       run.ugv, UgvPolyline(mission), 2, defaults.ugv_tolerance, whole, "ugv");
   RecordProperty("sim_time", std::to_string(run.summary.sim_time_s));
+  // The exact backend's elements are rigid: in every frame, consecutive hanging joints lie their
+  // element's rest length apart, to the file's micrometre digits.
+  RecordProperty("stretch", std::to_string(run.stretch));
+  if (backend == TetherBackend::kExact) {
+    EXPECT_LT(run.stretch, 1e-5);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(

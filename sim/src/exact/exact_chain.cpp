@@ -657,6 +657,9 @@ void ExactChainParams::Validate() const {
           "must be >= 0");
   Require(finite(drag) && drag >= 0, "drag", drag, "must be >= 0");
   Require(finite(element_length) && element_length > 0, "element_length", element_length, "> 0");
+  for (const double l : rest_lengths_from_b) {
+    Require(finite(l) && l > 0, "rest_lengths_from_b", l, "must be > 0");
+  }
   Require(min_element_ratio > 0 && min_element_ratio < 1,
           "min_element_ratio",
           min_element_ratio,
@@ -1029,7 +1032,7 @@ void ExactChain::SubStep(double h, double payout_rate, double friction) {
 
   // Pay out or reel in at end A.
   if (payout_rate != 0.0) {
-    const double min_length = params_.min_element_ratio * params_.element_length;
+    const double min_length = params_.min_element_ratio * NominalLength(n - 1);
     const double new_length = std::max(l_[0] + h * payout_rate, n == 1 ? min_length : 1e-3);
     m_[0] = std::max(m_[0] + params_.linear_density * (new_length - l_[0]), 1e-9);
     l_[0] = new_length;
@@ -1040,9 +1043,17 @@ void ExactChain::SubStep(double h, double payout_rate, double friction) {
   if (params_.stabilisation == JointStabilisation::kProjection) Project();
 }
 
+double ExactChain::NominalLength(int from_b) const {
+  const auto& rest = params_.rest_lengths_from_b;
+  return from_b >= 0 && from_b < static_cast<int>(rest.size()) ? rest[from_b]
+                                                               : params_.element_length;
+}
+
 bool ExactChain::SplitOrMerge() {
-  const double el = params_.element_length;
-  if (l_[0] > params_.max_element_ratio * el) {
+  // Element 0 starts the tether element (size() - 1)-th from end B; the others are whole ones.
+  const int from_b = size() - 1;
+  const double el = NominalLength(from_b);
+  if (l_[0] - el > (params_.max_element_ratio - 1.0) * NominalLength(from_b + 1)) {
     // Split a piece of the nominal length off the far side, moving rigidly with the element.
     const Vector3d a = AxisOf(q_[0]);
     const Vector3d c_far = c_[0] + 0.5 * (l_[0] - el) * a;
@@ -1072,18 +1083,19 @@ bool ExactChain::SplitOrMerge() {
   // Merge once the element is short and nearly in line with its neighbour (the merge drops the
   // kink between them), or when it is very short whatever the kink.
   const bool in_line = size() > 1 && AxisOf(q_[0]).dot(AxisOf(q_[1])) > kMergeAlignment;
-  if (size() > 1 && l_[0] < params_.min_element_ratio * el &&
-      (in_line || l_[0] < kMergeFraction * params_.min_element_ratio * el)) {
-    // Merge the short element into its neighbour, keeping mass, momentum and angular momentum.
+  const double min_length = params_.min_element_ratio * el;
+  if (size() > 1 && l_[0] < min_length && (in_line || l_[0] < kMergeFraction * min_length)) {
+    // Merge the short element into its neighbour, keeping mass, rest length, momentum and
+    // angular momentum: one straight element of both lengths from the neighbour's far joint
+    // towards the end, which the projection then closes onto the anchor.
     const Vector3d a0 = AxisOf(q_[0]);
     const Vector3d a1 = AxisOf(q_[1]);
     const Vector3d p_first = c_[0] - 0.5 * l_[0] * a0;
     const Vector3d p_last = c_[1] + 0.5 * l_[1] * a1;
-    const Vector3d chord = p_last - p_first;
-    const double len = chord.norm();
-    const Vector3d a = chord / len;
+    const Vector3d a = (p_last - p_first).normalized();
+    const double len = l_[0] + l_[1];
     const double mass = m_[0] + m_[1];
-    const Vector3d center = 0.5 * (p_first + p_last);
+    const Vector3d center = p_last - 0.5 * len * a;
     const Vector3d velocity = (m_[0] * v_[0] + m_[1] * v_[1]) / mass;
     Vector3d momentum = Vector3d::Zero();
     for (int i = 0; i < 2; ++i) {
@@ -1116,6 +1128,7 @@ bool ExactChain::SplitOrMerge() {
     inertia_t_.erase(inertia_t_.begin());
     inertia_a_.erase(inertia_a_.begin());
     force_.erase(force_.begin() + 1);
+    gaps_current_ = false;
     return true;
   }
   return false;

@@ -94,6 +94,8 @@ ExactTether::ExactTether(const TetherInit& init)
   // The chain runs from the outlet (end A, where it pays out) to the UAV (end B).
   std::vector<Eigen::Vector3d> joints(init.p_W_joints.rbegin(), init.p_W_joints.rend());
   ExactChainParams params = ExactChainParamsFrom(model_->tether);
+  // The chain splits and merges at the tether's own joints (counted from the UAV, end B).
+  params.rest_lengths_from_b = model_->layout.element_lengths;
   // The drum holds the tether's twist at the outlet.
   params.end_a_twist_damping = model_->tether.joint_damping;
   chain_ = std::make_unique<ExactChain>(params, joints);
@@ -219,27 +221,29 @@ void ExactTether::HangingJoints(std::vector<TetherJointState>* joints) const {
   const TetherLayout& layout = model_->layout;
   const ExactChain& chain = *chain_;
   const int n = chain.size();
-  // The winch's length decides which joints hang; the chain's own length follows it within a
-  // fraction of a millimetre (a start shape's chords, merges at the outlet).
-  const double length = std::max(chain.length(), winch_length_);
+  // The chain's elements end at the tether's joints (it splits and merges there) and its length
+  // follows the winch's.
+  const double length = chain.length();
   int j = n;           // Chain joint at the UAV side of the current element.
   double arc_j = 0.0;  // Its arc length from the UAV.
   for (std::size_t k = 0; k < layout.joint_arc.size(); ++k) {
     const double s = layout.joint_arc[k];
     if (s > length + 1e-9) break;
+    const double rest =
+        (k + 1 < layout.joint_arc.size() ? std::min(layout.joint_arc[k + 1], length) : length) - s;
     while (j > 0 && arc_j + chain.element_length(j - 1) < s - 1e-12) {
       arc_j += chain.element_length(j - 1);
       --j;
     }
     if (j == 0) {
-      joints->push_back({chain.JointPosition(0), chain.Tension(0)});
+      joints->push_back({chain.JointPosition(0), chain.Tension(0), std::max(0.0, rest)});
       continue;
     }
     const double l = chain.element_length(j - 1);
     const double f = std::clamp((s - arc_j) / l, 0.0, 1.0);
     const Eigen::Vector3d p = (1.0 - f) * chain.JointPosition(j) + f * chain.JointPosition(j - 1);
     const double t = (1.0 - f) * chain.Tension(j) + f * chain.Tension(j - 1);
-    joints->push_back({p, t});
+    joints->push_back({p, t, std::max(0.0, rest)});
   }
 }
 

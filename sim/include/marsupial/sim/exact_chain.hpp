@@ -30,9 +30,15 @@ struct ExactChainParams {
   /// equilibria unchanged (a settling aid; 0 in simulations).
   double drag = 0.0;
   double element_length = 0.15;  ///< Nominal element length [m], > 0.
-  /// The element at end A merges into its neighbour below this times element_length, in (0, 1).
+  /// Rest lengths of the tether's elements counted from end B [m], each > 0: the element at end
+  /// A splits and merges at their boundaries, so the chain's joints stay at the tether's own.
+  /// Beyond the list (or with it empty), element_length.
+  std::vector<double> rest_lengths_from_b;
+  /// The element at end A merges into its neighbour below this times its nominal length (the
+  /// rest length of the tether element it starts), in (0, 1).
   double min_element_ratio = 0.5;
-  /// The element at end A splits off an element_length piece above this, >= 1 + min ratio.
+  /// The element at end A splits off a piece of its nominal length once what is left is longer
+  /// than (max_element_ratio - 1) times the next nominal length; >= 1 + min ratio.
   double max_element_ratio = 2.0;
   JointStabilisation stabilisation = JointStabilisation::kProjection;
   double erp = 0.2;          ///< Fraction of a gap removed per step under kBaumgarte, in (0, 1].
@@ -146,6 +152,7 @@ class ExactChain {
   void UpdateInertia(int i);
   void Project();
   bool SplitOrMerge();
+  double NominalLength(int from_b) const;  // Rest length of the element from_b-th from end B.
   double ComputeGaps();
 
   ExactChainParams params_;

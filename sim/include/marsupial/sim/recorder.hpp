@@ -59,6 +59,9 @@ struct TetherJointRow {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< [m].
   double tension = 0.0;                           ///< [N].
   bool on_drum = false;
+  /// Rest length of the tether from this joint to the next one (for the last hanging joint, to
+  /// the outlet; for the last coiled one, 0) [m].
+  double rest_length = 0.0;
 };
 
 /// Receives a simulation's rows as they happen.
