@@ -7,30 +7,30 @@
 // distance, the tether in its static catenary. Scene "lying": flat ground, the UAV 5 m up and
 // 5 m away, the excess tether laid straight on the ground along the UGV-to-UAV line, contacts on.
 //
-// Each backend at its own step: ode at sim.step (1 ms, 50 iterations), exact at the step its
-// tension limit picks for the scene (ExactChain::StableStep at the hanging scene's static
-// tension). Counters: *_rtf (simulated / CPU seconds), exact_step_s, ratio = exact_rtf /
-// ode_rtf, and accuracy figures per backend after the first second: the largest relative
-// stretch of the recorded tether (polyline through its joints against the deployed length) and,
-// lying, the deepest joint below the ground [m].
+// Every run simulates kSimTime. Each backend runs once at sim.step (1 ms, the default) and once
+// at its best setting: the largest step of kSteps at which the scene's bounds hold (the UAV
+// within kHoldBound of its point and, lying, no joint deeper than kDepthBound below the ground,
+// after the first second, the run not diverged; b_best_step_ms 0 when no step of kSteps holds
+// them, the figures then those of the smallest step). Counters per backend b: b_rtf, b_hold_mm,
+// b_deepest_mm, b_stretch and b_substeps (the most tether sub-steps in one step) at 1 ms; the
+// same with b_best_ and b_best_step_ms at the best setting; ratio (exact / ode real-time factor
+// at 1 ms) and best_ratio.
 #include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 
 #include "marsupial/eval/csv_recorder.hpp"
 #include "marsupial/mission/input_error.hpp"
-#include "marsupial/sim/exact_chain.hpp"
 #include "marsupial/sim/model.hpp"
 #include "marsupial/sim/recorder.hpp"
 #include "marsupial/sim/simulation.hpp"
-
-#include "hanging_catenary.hpp"
 
 namespace {
 
@@ -38,28 +38,26 @@ using Eigen::Vector3d;
 using marsupial::TetherBackend;
 
 constexpr double kElement = 0.15;
-constexpr double kSettle = 1.0;  // [s] accuracy figures from then on.
+constexpr double kSettle = 1.0;       // [s] accuracy figures from then on.
+constexpr double kSimTime = 3.0;      // [s] simulated by every run.
+constexpr double kHoldBound = 5e-3;   // [m] UAV distance from its point.
+constexpr double kDepthBound = 2e-3;  // [m] joint below the ground.
+// The steps tried for a backend's best setting, largest first [s].
+constexpr double kSteps[] = {0.02, 0.01, 0.005, 0.002, 0.001, 0.0005};
 
 double CpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
-// Largest relative stretch of a recorded tether: the polyline through the hanging joints
-// against their arc length.
-double Stretch(const std::vector<Vector3d>& joints, double arc) {
-  double polyline = 0.0;
-  for (std::size_t k = 1; k < joints.size(); ++k) polyline += (joints[k] - joints[k - 1]).norm();
-  return arc > 0.0 ? std::abs(polyline - arc) / arc : 0.0;
-}
-
-// The step the exact backend picks for a chain settled through `joints` with both ends held,
-// rounded down to 0.1 ms.
-double ExactStep(const marsupial::TetherConfig& tether, const std::vector<Vector3d>& joints) {
-  marsupial::sim::ExactChain chain(marsupial::sim::ExactChainParamsFrom(tether), joints);
-  marsupial::sim::ChainEnd a;
-  a.p_W = joints.front();
-  marsupial::sim::ChainEnd b;
-  b.p_W = joints.back();
-  for (int i = 0; i < 200; ++i) chain.Step(chain.StableStep(), a, b);
-  return std::floor(chain.StableStep() * 1e4) / 1e4;
+// Largest relative stretch of a recorded tether: consecutive hanging joints against the rest
+// length the first one records.
+double Stretch(const std::vector<marsupial::sim::TetherJointRow>& joints) {
+  double stretch = 0.0;
+  for (std::size_t k = 1; k < joints.size(); ++k) {
+    const auto& a = joints[k - 1];
+    const auto& b = joints[k];
+    if (a.on_drum || b.on_drum || a.rest_length <= 0.0) continue;
+    stretch = std::max(stretch, std::abs((b.p_W - a.p_W).norm() - a.rest_length) / a.rest_length);
+  }
+  return stretch;
 }
 
 marsupial::TetherConfig SceneTether(int n) {
@@ -75,38 +73,41 @@ marsupial::TetherConfig SceneTether(int n) {
 // Forwards rows to a CSV recorder and measures the recorded tether's stretch.
 class MeasuringRecorder final : public marsupial::sim::Recorder {
  public:
-  MeasuringRecorder(double arc, double radius)
-      : csv_(uav_, ugv_, events_, tether_), arc_(arc), radius_(radius) {}
-  void Uav(const marsupial::sim::UavRow& row) override { csv_.Uav(row); }
+  MeasuringRecorder(double radius, const Vector3d& hold_point)
+      : csv_(uav_, ugv_, events_, tether_), radius_(radius), hold_point_(hold_point) {}
+  void Uav(const marsupial::sim::UavRow& row) override {
+    csv_.Uav(row);
+    if (row.t >= kSettle) hold = std::max(hold, (row.p_WA - hold_point_).norm());
+  }
   void Ugv(const marsupial::sim::UgvRow& row) override { csv_.Ugv(row); }
   void Event(const marsupial::sim::EventRow& row) override { csv_.Event(row); }
   void Tether(double t, const std::vector<marsupial::sim::TetherJointRow>& joints) override {
     csv_.Tether(t, joints);
     if (t < kSettle) return;
-    points_.clear();
     for (const auto& j : joints) {
-      if (j.on_drum) continue;
-      points_.push_back(j.p_W);
-      deepest = std::min(deepest, j.p_W.z() - radius_);
+      if (!j.on_drum) deepest = std::min(deepest, j.p_W.z() - radius_);
     }
-    stretch = std::max(stretch, Stretch(points_, arc_));
+    stretch = std::max(stretch, Stretch(joints));
   }
   void Flush() override { csv_.Flush(); }
   double stretch = 0.0;
   double deepest = 0.0;  // Lowest joint surface below z = 0 [m].
+  double hold = 0.0;     // Largest UAV distance from its point [m].
 
  private:
   std::ostringstream uav_, ugv_, events_, tether_;
   marsupial::eval::CsvRecorder csv_;
-  double arc_;
   double radius_;
-  std::vector<Vector3d> points_;
+  Vector3d hold_point_;
 };
 
 struct SceneResult {
-  double rtf = 0.0;      // Simulated / CPU seconds.
-  double stretch = 0.0;  // Largest relative stretch of the recorded tether.
-  double deepest = 0.0;  // Lowest joint below the ground [m] (lying).
+  double step_s = 0.0;
+  double rtf = 0.0;       // Simulated / CPU seconds.
+  double stretch = 0.0;   // Largest relative stretch of the recorded tether.
+  double deepest = 0.0;   // Lowest joint below the ground [m] (lying).
+  double hold = 0.0;      // Largest UAV distance from its point [m].
+  double substeps = 1.0;  // Most tether sub-steps in one step.
   std::string error;
 };
 
@@ -194,50 +195,77 @@ SceneResult RunScene(Scene scene, int n, TetherBackend backend, double step_s, d
   marsupial::Mission mission;
   mission.waypoints.push_back(
       {.p_WG = Vector3d::Zero(), .yaw_WG = 0.0, .p_WA = p_WA, .tether_length = length});
-  MeasuringRecorder recorder(length, tether.radius);
+  MeasuringRecorder recorder(tether.radius, p_WA);
   SceneResult result;
+  result.step_s = step_s;
   const double cpu_start = CpuSeconds();
   try {
     const auto summary = marsupial::sim::Simulate(model, mission, std::move(options), &recorder);
     if (summary.status == marsupial::sim::SimStatus::kDiverged) result.error = summary.message;
     result.rtf = summary.sim_time_s / (CpuSeconds() - cpu_start);
+    if (summary.tether_step_min_s > 0.0) {
+      result.substeps = std::round(summary.step_s / summary.tether_step_min_s);
+    }
   } catch (const marsupial::InputError& e) {
     result.error = e.what();
   }
   result.stretch = recorder.stretch;
   result.deepest = recorder.deepest;
+  result.hold = recorder.hold;
   return result;
+}
+
+// The hold bound in both scenes, the depth bound on the ground (the hanging scene has none).
+bool WithinBounds(Scene scene, const SceneResult& r) {
+  return r.error.empty() && r.hold <= kHoldBound &&
+         (scene == Scene::kHanging || -r.deepest <= kDepthBound);
+}
+
+// The run at the largest step of kSteps at which the scene's bounds hold; when none does, the
+// smallest step's run with step_s = 0.
+SceneResult BestSetting(Scene scene, int n, TetherBackend backend) {
+  SceneResult run;
+  for (const double step : kSteps) {
+    run = RunScene(scene, n, backend, step, kSimTime);
+    if (WithinBounds(scene, run)) return run;
+  }
+  run.step_s = 0.0;
+  return run;
+}
+
+void SetCounters(benchmark::State& state,
+                 Scene scene,
+                 const std::string& prefix,
+                 const SceneResult& r) {
+  state.counters[prefix + "rtf"] = r.rtf;
+  state.counters[prefix + "hold_mm"] = 1e3 * r.hold;
+  if (scene == Scene::kLying)
+    state.counters[prefix + "deepest_mm"] = -1e3 * std::min(0.0, r.deepest);
+  state.counters[prefix + "stretch"] = r.stretch;
+  state.counters[prefix + "substeps"] = r.substeps;
 }
 
 void BothBackends(benchmark::State& state, Scene scene) {
   const int n = static_cast<int>(state.range(0));
-  const marsupial::TetherConfig tether = SceneTether(n);
-  const Vector3d p_WO = marsupial::RobotConfig{}.winch.p_GO;
-  const double ode_step = marsupial::SimConfig{}.step_s;
-  // Both scenes: the step for the hanging scene's static tension (lying, the tether's hanging
-  // part pulls less).
-  const double exact_step =
-      ExactStep(tether, marsupial::bench::HangingCatenaryJoints(n, kElement, p_WO));
-  const double ode_time = n <= 100 ? 4.0 : 2.0;
-  const double exact_time = 20.0;
-  SceneResult ode;
-  SceneResult exact;
+  const double step = marsupial::SimConfig{}.step_s;
+  SceneResult ode, exact, ode_best, exact_best;
   for (auto _ : state) {
-    ode = RunScene(scene, n, TetherBackend::kOde, ode_step, ode_time);
-    exact = RunScene(scene, n, TetherBackend::kExact, exact_step, exact_time);
+    ode = RunScene(scene, n, TetherBackend::kOde, step, kSimTime);
+    exact = RunScene(scene, n, TetherBackend::kExact, step, kSimTime);
+    ode_best = BestSetting(scene, n, TetherBackend::kOde);
+    exact_best = BestSetting(scene, n, TetherBackend::kExact);
   }
-  if (!ode.error.empty()) state.SkipWithError(("ode: " + ode.error).c_str());
-  if (!exact.error.empty()) state.SkipWithError(("exact: " + exact.error).c_str());
-  state.counters["ode_rtf"] = ode.rtf;
-  state.counters["exact_rtf"] = exact.rtf;
+  for (const auto& [name, r] : {std::pair{"ode", &ode}, std::pair{"exact", &exact}}) {
+    if (!r->error.empty()) state.SkipWithError((std::string(name) + ": " + r->error).c_str());
+  }
+  SetCounters(state, scene, "ode_", ode);
+  SetCounters(state, scene, "exact_", exact);
+  SetCounters(state, scene, "ode_best_", ode_best);
+  SetCounters(state, scene, "exact_best_", exact_best);
+  state.counters["ode_best_step_ms"] = 1e3 * ode_best.step_s;
+  state.counters["exact_best_step_ms"] = 1e3 * exact_best.step_s;
   state.counters["ratio"] = ode.rtf > 0.0 ? exact.rtf / ode.rtf : 0.0;
-  state.counters["exact_step_s"] = exact_step;
-  state.counters["ode_stretch"] = ode.stretch;
-  state.counters["exact_stretch"] = exact.stretch;
-  if (scene == Scene::kLying) {
-    state.counters["ode_deepest_m"] = ode.deepest;
-    state.counters["exact_deepest_m"] = exact.deepest;
-  }
+  state.counters["best_ratio"] = ode_best.rtf > 0.0 ? exact_best.rtf / ode_best.rtf : 0.0;
 }
 
 void Hanging(benchmark::State& state) { BothBackends(state, Scene::kHanging); }
