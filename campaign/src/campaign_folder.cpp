@@ -20,6 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::string_view kSchema = "marsupial.campaign/1";
+constexpr const char* kClaims = "claims";
 
 std::string FormatRecord(const FolderRecord& record) {
   nlohmann::ordered_json json;
@@ -148,7 +149,7 @@ fs::path TaskResultPath(const fs::path& dir, const std::string& key) {
 }
 
 fs::path ClaimFolder(const fs::path& dir, const std::string& token) {
-  return dir / "claims" / token;
+  return dir / kClaims / token;
 }
 
 bool ClaimTask(const fs::path& dir, const std::string& token, int index) {
@@ -168,6 +169,11 @@ bool ClaimTask(const fs::path& dir, const std::string& token, int index) {
 bool IsClaimed(const fs::path& dir, const std::string& token, int index) {
   std::error_code ec;
   return fs::exists(ClaimFolder(dir, token) / std::to_string(index), ec);
+}
+
+void RemoveClaims(const fs::path& dir) {
+  std::error_code ec;
+  fs::remove_all(dir / kClaims, ec);
 }
 
 }  // namespace marsupial::campaign

@@ -159,8 +159,7 @@ ScheduleOutcome RunCampaignTasks(const std::vector<Task>& tasks,
                                  const ScheduleOptions& options) {
   const auto start = Clock::now();
   const std::string token = std::to_string(getpid());
-  std::error_code ec;
-  fs::remove_all(dir / "claims", ec);
+  RemoveClaims(dir);
   std::vector<Range> ranges = PendingRanges(tasks, dir);
   ResultCounter counter(tasks, dir);
   ScheduleOutcome outcome;
@@ -220,7 +219,7 @@ ScheduleOutcome RunCampaignTasks(const std::vector<Task>& tasks,
     }
     std::this_thread::sleep_for(kPollPeriod);
   }
-  fs::remove_all(dir / "claims", ec);
+  RemoveClaims(dir);
   counter.Update(progress);
   progress.running = 0;
   progress.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();

@@ -207,10 +207,7 @@ RangeOutcome RunTaskRange(const Campaign& campaign,
       ++outcome.skipped;
       continue;
     }
-    if (!options.claim_token.empty() && !ClaimTask(dir, options.claim_token, i)) {
-      ++outcome.claimed;
-      continue;
-    }
+    if (!options.claim_token.empty() && !ClaimTask(dir, options.claim_token, i)) continue;
     fs::remove_all(folder);
     fs::create_directories(folder);
     std::string error;

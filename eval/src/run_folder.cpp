@@ -106,8 +106,6 @@ std::vector<TetherFrame> ReadTether(const std::filesystem::path& path, const Rea
                            table.Column("z"),
                            table.Column("tension"),
                            table.Column("on_drum")};
-  const bool has_rest = table.HasColumn("rest_length");
-  const std::size_t rest = has_rest ? table.Column("rest_length") : 0;
   std::vector<TetherFrame> frames;
   for (std::size_t r = 0; r < table.rows(); ++r) {
     const double t = table.Finite(r, c[0]);
@@ -121,7 +119,6 @@ std::vector<TetherFrame> ReadTether(const std::filesystem::path& path, const Rea
     f.p_WJ.emplace_back(table.Number(r, c[2]), table.Number(r, c[3]), table.Number(r, c[4]));
     f.tension.push_back(table.Number(r, c[5]));
     f.on_drum.push_back(table.Number(r, c[6]) != 0.0);
-    if (has_rest) f.rest_length.push_back(table.Number(r, rest));
   }
   return frames;
 }

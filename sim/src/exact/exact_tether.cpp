@@ -165,7 +165,7 @@ void ExactTether::SubStep(double h, double target, double fraction) {
   // A winch cannot reel in past taut against an end that cannot move.
   if (!uav_free) target = std::max(target, (uav.p_W - drum.p_W).norm() + 1e-3);
   // The winch's length along the step, linear in time, plus a slow, bounded correction of what
-  // the chain has drifted from it (a merge at the outlet drops the kink it removes): the chain's
+  // the chain has drifted from it (the outlet element held at its shortest length): the chain's
   // length follows the winch's without a jump.
   const double winch_next = winch_start_ + fraction * (target - winch_start_);
   const double drift = winch_length_ - chain_->length();

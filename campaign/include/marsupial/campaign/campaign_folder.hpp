@@ -62,4 +62,7 @@ bool ClaimTask(const std::filesystem::path& dir, const std::string& token, int i
 /// Whether task `index` is claimed under `token`.
 bool IsClaimed(const std::filesystem::path& dir, const std::string& token, int index);
 
+/// Removes the claims of every run of the folder.
+void RemoveClaims(const std::filesystem::path& dir);
+
 }  // namespace marsupial::campaign

@@ -30,7 +30,6 @@ struct RunnerOptions {
 struct RangeOutcome {
   int run = 0;      ///< Tasks that ended with a result in this call.
   int skipped = 0;  ///< Tasks already finished.
-  int claimed = 0;  ///< Tasks left to another worker that had claimed them.
   bool interrupted = false;
 };
 

@@ -40,9 +40,6 @@ struct TetherFrame {
   std::vector<Eigen::Vector3d> p_WJ{};  ///< Joint positions [m].
   std::vector<double> tension{};        ///< Tension at each joint [N].
   std::vector<bool> on_drum{};          ///< Whether each joint is wound on the drum.
-  /// Rest length from each joint to the next (the last hanging one: to the outlet) [m]; empty
-  /// for a tether.csv written before the column existed.
-  std::vector<double> rest_length{};
   /// The winch outlet where the hanging part leaves the UGV [m], when known.
   std::optional<Eigen::Vector3d> p_WO{};
 
