@@ -87,18 +87,15 @@ std::vector<Vector3d> LyingJoints(int n, const Vector3d& p_WO, const Vector3d& p
   return joints;
 }
 
-// Ground contacts (plane z = 0) at both ends of every element within the margin.
+// Ground contacts (plane z = 0) within the margin as the simulator lists them: by element from
+// end B, each at its joint towards end B.
 void GroundContacts(const ExactChain& chain, std::vector<ChainContact>* contacts) {
   contacts->clear();
   const int n = chain.size();
-  for (int i = 0; i < n; ++i) {
-    const Vector3d c = chain.center(i);
-    const Vector3d u = chain.axis(i);
-    for (const double side : {-0.5, 0.5}) {
-      const double s = side * chain.element_length(i);
-      const double gap = (c + s * u).z() - chain.params().radius;
-      if (gap < kContactMargin) contacts->push_back({n - 1 - i, s, Vector3d::UnitZ(), gap});
-    }
+  for (int i = n - 1; i >= 0; --i) {
+    const double s = 0.5 * chain.element_length(i);
+    const double gap = (chain.center(i) + s * chain.axis(i)).z() - chain.params().radius;
+    if (gap < kContactMargin) contacts->push_back({n - 1 - i, s, Vector3d::UnitZ(), gap});
   }
 }
 

@@ -4,17 +4,20 @@
 // the UGV still, N elements of 0.15 m (none on the drum, drum capacity raised), the UAV holding
 // its start point, the tether at rest at start. Scene "hanging": no ground and no map, the UAV at
 // 45 degrees elevation from the outlet where the tether is 20 % longer than the straight
-// distance, the tether in its static catenary. Scene "lying": flat ground, the UAV 5 m up and
-// 5 m away, the excess tether laid straight on the ground along the UGV-to-UAV line, contacts on.
+// distance, the tether in its static catenary. Scene "lying": flat ground, contacts on, the
+// tether in static equilibrium: a catenary from the UAV 5 m up down to the ground, the rest
+// straight along the ground towards the UGV and a catenary of the same horizontal tension up to
+// the outlet (the UAV as far out as the tether's length puts it: 100 m at N = 700).
 //
 // Every run simulates kSimTime. Each backend runs once at sim.step (1 ms, the default) and once
 // at its best setting: the largest step of kSteps at which the scene's bounds hold (the UAV
 // within kHoldBound of its point and, lying, no joint deeper than kDepthBound below the ground,
 // after the first second, the run not diverged; b_best_step_ms 0 when no step of kSteps holds
-// them, the figures then those of the smallest step). Counters per backend b: b_rtf, b_hold_mm,
+// them, the figures then those of the smallest step). Counters per backend b: b_rtf (from
+// kSettle on, like the accuracy figures), b_rtf_run (the whole run, its start included), b_hold_mm,
 // b_deepest_mm, b_stretch and b_substeps (the most tether sub-steps in one step) at 1 ms; the
 // same with b_best_ and b_best_step_ms at the best setting; ratio (exact / ode real-time factor
-// at 1 ms) and best_ratio.
+// at 1 ms) and best_ratio. MultiRate*: the exact backend at its defaults against lock-step.
 #include <algorithm>
 #include <cmath>
 #include <ctime>
@@ -26,6 +29,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "marsupial/catenary/solver.hpp"
 #include "marsupial/eval/csv_recorder.hpp"
 #include "marsupial/mission/input_error.hpp"
 #include "marsupial/sim/model.hpp"
@@ -38,10 +42,13 @@ using Eigen::Vector3d;
 using marsupial::TetherBackend;
 
 constexpr double kElement = 0.15;
-constexpr double kSettle = 1.0;       // [s] accuracy figures from then on.
-constexpr double kSimTime = 3.0;      // [s] simulated by every run.
-constexpr double kHoldBound = 5e-3;   // [m] UAV distance from its point.
-constexpr double kDepthBound = 2e-3;  // [m] joint below the ground.
+constexpr double kSettle = 1.0;           // [s] accuracy figures from then on.
+constexpr double kSimTime = 3.0;          // [s] simulated by every run.
+constexpr double kHoldBound = 5e-3;       // [m] UAV distance from its point.
+constexpr double kDepthBound = 2e-3;      // [m] joint below the ground.
+constexpr double kLyingHeight = 5.0;      // [m] the UAV above the ground, lying.
+constexpr double kAccelerationRun = 5.0;  // [m] the accelerating UAV's run.
+constexpr double kLyingCatenary = 3.0;    // [m] the lying tether's catenary parameter.
 // The steps tried for a backend's best setting, largest first [s].
 constexpr double kSteps[] = {0.02, 0.01, 0.005, 0.002, 0.001, 0.0005};
 
@@ -77,6 +84,11 @@ class MeasuringRecorder final : public marsupial::sim::Recorder {
       : csv_(uav_, ugv_, events_, tether_), radius_(radius), hold_point_(hold_point) {}
   void Uav(const marsupial::sim::UavRow& row) override {
     csv_.Uav(row);
+    rows.push_back(row);
+    if (row.t >= kSettle && settle_cpu < 0.0) {
+      settle_cpu = CpuSeconds();
+      settle_t = row.t;
+    }
     if (row.t >= kSettle) hold = std::max(hold, (row.p_WA - hold_point_).norm());
   }
   void Ugv(const marsupial::sim::UgvRow& row) override { csv_.Ugv(row); }
@@ -91,8 +103,11 @@ class MeasuringRecorder final : public marsupial::sim::Recorder {
   }
   void Flush() override { csv_.Flush(); }
   double stretch = 0.0;
-  double deepest = 0.0;  // Lowest joint surface below z = 0 [m].
-  double hold = 0.0;     // Largest UAV distance from its point [m].
+  double deepest = 0.0;      // Lowest joint surface below z = 0 [m].
+  double hold = 0.0;         // Largest UAV distance from its point [m].
+  double settle_cpu = -1.0;  // CPU time [s] at the first row from kSettle on, and its time.
+  double settle_t = 0.0;
+  std::vector<marsupial::sim::UavRow> rows;
 
  private:
   std::ostringstream uav_, ugv_, events_, tether_;
@@ -103,72 +118,133 @@ class MeasuringRecorder final : public marsupial::sim::Recorder {
 
 struct SceneResult {
   double step_s = 0.0;
-  double rtf = 0.0;       // Simulated / CPU seconds.
-  double stretch = 0.0;   // Largest relative stretch of the recorded tether.
-  double deepest = 0.0;   // Lowest joint below the ground [m] (lying).
-  double hold = 0.0;      // Largest UAV distance from its point [m].
-  double substeps = 1.0;  // Most tether sub-steps in one step.
+  double chain_step_s = 0.0;  // Longest step of the tether [s].
+  double rtf = 0.0;           // Simulated / CPU seconds from kSettle on.
+  double rtf_run = 0.0;       // Simulated / CPU seconds of the whole run (start and settling).
+  double stretch = 0.0;       // Largest relative stretch of the recorded tether.
+  double deepest = 0.0;       // Lowest joint below the ground [m] (lying).
+  double hold = 0.0;          // Largest UAV distance from its point [m].
+  double substeps = 1.0;      // Most tether sub-steps in one step.
+  // Largest relative error of the UAV's tether force against the static catenary's end
+  // tension, after kSettle (hanging).
+  double force_error = 0.0;
+  std::vector<marsupial::sim::UavRow> rows;
   std::string error;
 };
 
-// The lying scene's tether from the UAV (joint 0) to the outlet: a straight rise from the UAV to
-// a touch-down point beyond it, straight along the ground back to below the outlet, then up to
-// the outlet; consecutive joints exactly one element apart.
-std::vector<Vector3d> LyingJoints(int n, const Vector3d& p_WA, const Vector3d& p_WO, double rest) {
-  const Vector3d below(p_WO.x(), p_WO.y(), rest);
-  auto walk = [&](double touch_x, std::vector<Vector3d>* joints) {
-    const std::vector<Vector3d> path = {p_WA, Vector3d(touch_x, 0.0, rest), below, p_WO};
-    joints->assign(1, p_WA);
-    std::size_t segment = 0;
-    double along = 0.0;  // Position on path[segment] -> path[segment + 1], in [0, 1].
-    for (int k = 1; k < n; ++k) {
-      const Vector3d from = joints->back();
-      // The first point further along the path exactly one element from the last joint.
-      bool found = false;
-      while (segment + 1 < path.size() && !found) {
-        const Vector3d p0 = path[segment];
-        const Vector3d d = path[segment + 1] - p0;
-        const double a = d.squaredNorm();
-        const double b = 2.0 * d.dot(p0 - from);
-        const double c = (p0 - from).squaredNorm() - kElement * kElement;
-        const double disc = b * b - 4.0 * a * c;
-        if (disc >= 0.0) {
-          const double t = (-b + std::sqrt(disc)) / (2.0 * a);
-          if (t >= along && t <= 1.0) {
-            joints->push_back(p0 + t * d);
-            along = t;
-            found = true;
-            continue;
-          }
+// Joints from path.front() along the polyline `path`, consecutive ones exactly one element
+// apart, n in all; false when the path runs out first.
+bool WalkPath(const std::vector<Vector3d>& path, int n, std::vector<Vector3d>* joints) {
+  joints->assign(1, path.front());
+  std::size_t segment = 0;
+  double along = 0.0;  // Position on path[segment] -> path[segment + 1], in [0, 1].
+  for (int k = 1; k < n; ++k) {
+    const Vector3d from = joints->back();
+    // The first point further along the path exactly one element from the last joint.
+    bool found = false;
+    while (segment + 1 < path.size() && !found) {
+      const Vector3d p0 = path[segment];
+      const Vector3d d = path[segment + 1] - p0;
+      const double a = d.squaredNorm();
+      const double b = 2.0 * d.dot(p0 - from);
+      const double c = (p0 - from).squaredNorm() - kElement * kElement;
+      const double disc = b * b - 4.0 * a * c;
+      if (disc >= 0.0) {
+        const double t = (-b + std::sqrt(disc)) / (2.0 * a);
+        if (t >= along && t <= 1.0) {
+          joints->push_back(p0 + t * d);
+          along = t;
+          found = true;
+          continue;
         }
-        ++segment;
-        along = 0.0;
       }
-      if (!found) return -1.0;  // The path ran out: too short.
+      ++segment;
+      along = 0.0;
     }
-    return (joints->back() - p_WO).norm() - kElement;
-  };
-  // Bisection on the touch-down point: the last joint lands one element from the outlet.
-  std::vector<Vector3d> joints;
-  double lo = p_WA.x();
-  double hi = p_WA.x() + 0.5 * n * kElement;
-  for (int it = 0; it < 200; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    if (walk(mid, &joints) < 0.0) {
-      lo = mid;
-    } else {
-      hi = mid;
-    }
+    if (!found) return false;
   }
-  walk(hi, &joints);
-  joints.push_back(p_WO);
-  return joints;
+  return true;
 }
 
-enum class Scene { kHanging, kLying };
+struct LyingStart {
+  Vector3d p_WA;
+  std::vector<Vector3d> joints;  // UAV first, outlet last.
+};
 
-SceneResult RunScene(Scene scene, int n, TetherBackend backend, double step_s, double sim_time_s) {
+// The lying scene in static equilibrium (without friction): from the UAV kLyingHeight up, a
+// catenary down to its vertex on the ground, the rest straight along the ground towards the
+// outlet, and a catenary of the same horizontal tension (parameter kLyingCatenary) from its
+// vertex up to the outlet; the UAV as far along +x as the tether's length puts it.
+LyingStart Lying(int n, const Vector3d& p_WO, double radius) {
+  const double a = kLyingCatenary;
+  // A catenary rising `height` from its vertex: horizontal extent and points from the vertex.
+  auto rise = [&](double height) { return a * std::acosh(1.0 + height / a); };
+  const double x_outlet = rise(p_WO.z() - radius);
+  const double x_uav = rise(kLyingHeight - radius);
+  auto path = [&](double ground) {
+    constexpr int kSamples = 4000;
+    std::vector<Vector3d> points;
+    const double x_touch_uav = p_WO.x() + x_outlet + ground;
+    for (int k = kSamples; k >= 0; --k) {  // UAV down to its touch-down point.
+      const double x = x_uav * k / kSamples;
+      points.emplace_back(x_touch_uav + x, p_WO.y(), radius + a * (std::cosh(x / a) - 1.0));
+    }
+    for (int k = 0; k <= kSamples; ++k) {  // Touch-down below the outlet up to the outlet.
+      const double x = x_outlet * k / kSamples;
+      points.emplace_back(p_WO.x() + x_outlet - x, p_WO.y(), radius + a * (std::cosh(x / a) - 1.0));
+    }
+    return points;
+  };
+  // Bisection on the ground length: the last joint lands one element from the outlet.
+  LyingStart start;
+  double lo = 0.0;
+  double hi = n * kElement;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    const bool reaches =
+        WalkPath(path(mid), n, &start.joints) && (start.joints.back() - p_WO).norm() >= kElement;
+    (reaches ? hi : lo) = mid;
+  }
+  const std::vector<Vector3d> points = path(hi);
+  WalkPath(points, n, &start.joints);
+  start.joints.push_back(p_WO);
+  start.p_WA = points.front();
+  return start;
+}
+
+// kAccelerating: the hanging scene's start, the UAV sent kAccelerationRun along +x at its speed
+// limit (it accelerates at robot.uav.max_accel).
+enum class Scene { kHanging, kLying, kAccelerating };
+
+// The UAV's tether force against the static catenary's tension at the UAV, largest relative
+// error over the rows after kSettle.
+double ForceError(const std::vector<marsupial::sim::UavRow>& rows,
+                  const Vector3d& p_WO,
+                  const Vector3d& p_WA,
+                  double length,
+                  double weight_per_length) {
+  marsupial::catenary::CatenaryProblem problem;
+  problem.p_WO = p_WO;
+  problem.p_WA = p_WA;
+  problem.length = length;
+  problem.weight_per_length = weight_per_length;
+  const double tension = marsupial::catenary::SolveCatenary(problem).tension_A;
+  double error = 0.0;
+  for (const auto& row : rows) {
+    if (row.t >= kSettle) error = std::max(error, std::abs(row.tension - tension) / tension);
+  }
+  return error;
+}
+
+SceneResult RunScene(Scene scene,
+                     int n,
+                     TetherBackend backend,
+                     double step_s,
+                     double sim_time_s,
+                     double tether_max_step_s = marsupial::SimConfig{}.tether_max_step_s) {
   marsupial::RobotConfig robot;
+  // Accelerating at robot.uav.max_accel up to its speed limit.
+  if (scene == Scene::kAccelerating) robot.uav.cruise_speed = robot.uav.max_speed;
   const marsupial::TetherConfig tether = SceneTether(n);
   const double length = n * kElement;
   robot.winch.capacity = length;
@@ -179,22 +255,26 @@ SceneResult RunScene(Scene scene, int n, TetherBackend backend, double step_s, d
   sim.uav_tolerance = 1e-9;  // Never "reached": the UAV holds its point for the whole run.
   sim.waypoint_timeout_s = 1e9;
   sim.max_sim_time_s = sim_time_s;
+  sim.tether_max_step_s = tether_max_step_s;
   marsupial::sim::Model model = marsupial::sim::MakeModel(robot, tether, sim);
   const Vector3d p_WO = robot.winch.p_GO;
   marsupial::sim::SimulationOptions options;
   Vector3d p_WA;
-  if (scene == Scene::kHanging) {
+  if (scene != Scene::kLying) {
     model.ground_plane = false;
     p_WA = p_WO + length / 1.2 * Vector3d(std::sqrt(0.5), 0.0, std::sqrt(0.5));
   } else {
-    p_WA = p_WO + Vector3d(5.0, 0.0, 5.0);
-    options.initial_joints = LyingJoints(n, p_WA, p_WO, tether.radius);
+    LyingStart start = Lying(n, p_WO, tether.radius);
+    p_WA = start.p_WA;
+    options.initial_joints = std::move(start.joints);
   }
   options.uav_start = p_WA;
   options.deployed_length = length;
+  const Vector3d target =
+      scene == Scene::kAccelerating ? Vector3d(p_WA + kAccelerationRun * Vector3d::UnitX()) : p_WA;
   marsupial::Mission mission;
   mission.waypoints.push_back(
-      {.p_WG = Vector3d::Zero(), .yaw_WG = 0.0, .p_WA = p_WA, .tether_length = length});
+      {.p_WG = Vector3d::Zero(), .yaw_WG = 0.0, .p_WA = target, .tether_length = length});
   MeasuringRecorder recorder(tether.radius, p_WA);
   SceneResult result;
   result.step_s = step_s;
@@ -202,7 +282,12 @@ SceneResult RunScene(Scene scene, int n, TetherBackend backend, double step_s, d
   try {
     const auto summary = marsupial::sim::Simulate(model, mission, std::move(options), &recorder);
     if (summary.status == marsupial::sim::SimStatus::kDiverged) result.error = summary.message;
-    result.rtf = summary.sim_time_s / (CpuSeconds() - cpu_start);
+    const double cpu_end = CpuSeconds();
+    result.rtf_run = summary.sim_time_s / (cpu_end - cpu_start);
+    if (recorder.settle_cpu >= 0.0 && summary.sim_time_s > recorder.settle_t) {
+      result.rtf = (summary.sim_time_s - recorder.settle_t) / (cpu_end - recorder.settle_cpu);
+    }
+    result.chain_step_s = summary.tether_step_max_s;
     if (summary.tether_step_min_s > 0.0) {
       result.substeps = std::round(summary.step_s / summary.tether_step_min_s);
     }
@@ -212,6 +297,11 @@ SceneResult RunScene(Scene scene, int n, TetherBackend backend, double step_s, d
   result.stretch = recorder.stretch;
   result.deepest = recorder.deepest;
   result.hold = recorder.hold;
+  if (scene == Scene::kHanging) {
+    result.force_error =
+        ForceError(recorder.rows, p_WO, p_WA, length, tether.linear_density * marsupial::kGravity);
+  }
+  result.rows = std::move(recorder.rows);
   return result;
 }
 
@@ -238,6 +328,7 @@ void SetCounters(benchmark::State& state,
                  const std::string& prefix,
                  const SceneResult& r) {
   state.counters[prefix + "rtf"] = r.rtf;
+  state.counters[prefix + "rtf_run"] = r.rtf_run;
   state.counters[prefix + "hold_mm"] = 1e3 * r.hold;
   if (scene == Scene::kLying)
     state.counters[prefix + "deepest_mm"] = -1e3 * std::min(0.0, r.deepest);
@@ -268,11 +359,49 @@ void BothBackends(benchmark::State& state, Scene scene) {
   state.counters["best_ratio"] = ode_best.rtf > 0.0 ? exact_best.rtf / ode_best.rtf : 0.0;
 }
 
+// The exact backend at its defaults (the chain at its own step inside the 1 ms world) against
+// the same in lock-step (tether_max_step = step), on one scene: real-time factors, hold,
+// depth, force error against the static catenary and, between the two runs at equal row times,
+// the largest UAV position and tension differences.
+void MultiRate(benchmark::State& state, Scene scene) {
+  const int n = static_cast<int>(state.range(0));
+  const double step = marsupial::SimConfig{}.step_s;
+  SceneResult multi, lock;
+  for (auto _ : state) {
+    multi = RunScene(scene, n, TetherBackend::kExact, step, kSimTime);
+    lock = RunScene(scene, n, TetherBackend::kExact, step, kSimTime, step);
+  }
+  for (const SceneResult* r : {&multi, &lock}) {
+    if (!r->error.empty()) state.SkipWithError(r->error.c_str());
+  }
+  double path = 0.0;
+  double tension = 0.0;
+  for (std::size_t k = 0; k < std::min(multi.rows.size(), lock.rows.size()); ++k) {
+    path = std::max(path, (multi.rows[k].p_WA - lock.rows[k].p_WA).norm());
+    tension = std::max(tension, std::abs(multi.rows[k].tension - lock.rows[k].tension));
+  }
+  for (const auto& [prefix, r] : {std::pair{"multi_", &multi}, std::pair{"lock_", &lock}}) {
+    SetCounters(state, scene, prefix, *r);
+    state.counters[std::string(prefix) + "chain_step_ms"] = 1e3 * r->chain_step_s;
+    if (scene == Scene::kHanging)
+      state.counters[std::string(prefix) + "force_error"] = r->force_error;
+  }
+  state.counters["path_diff_mm"] = 1e3 * path;
+  state.counters["tension_diff_N"] = tension;
+  state.counters["speedup"] = lock.rtf > 0.0 ? multi.rtf / lock.rtf : 0.0;
+}
+
 void Hanging(benchmark::State& state) { BothBackends(state, Scene::kHanging); }
+void MultiRateHanging(benchmark::State& state) { MultiRate(state, Scene::kHanging); }
+void MultiRateLying(benchmark::State& state) { MultiRate(state, Scene::kLying); }
+void MultiRateAccelerating(benchmark::State& state) { MultiRate(state, Scene::kAccelerating); }
 void Lying(benchmark::State& state) { BothBackends(state, Scene::kLying); }
 
 BENCHMARK(Hanging)->Arg(100)->Arg(300)->Arg(700)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(Lying)->Arg(100)->Arg(300)->Arg(700)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(MultiRateHanging)->Arg(700)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(MultiRateLying)->Arg(700)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(MultiRateAccelerating)->Arg(100)->Arg(700)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 

@@ -1,6 +1,8 @@
 // CsvRecorder: the run folder's CSV files, one whole row per write.
 #include "marsupial/eval/csv_recorder.hpp"
 
+#include <iterator>
+
 #include <fmt/format.h>
 
 namespace marsupial::eval {
@@ -102,15 +104,16 @@ void CsvRecorder::Tether(double t, const std::vector<sim::TetherJointRow>& joint
   std::string rows;
   for (std::size_t k = 0; k < joints.size(); ++k) {
     const sim::TetherJointRow& j = joints[k];
-    rows += fmt::format("{:.3f},{},{:.6f},{:.6f},{:.6f},{:.4f},{},{:.6f}\n",
-                        t,
-                        k,
-                        j.p_W.x(),
-                        j.p_W.y(),
-                        j.p_W.z(),
-                        j.tension,
-                        j.on_drum ? 1 : 0,
-                        j.rest_length);
+    fmt::format_to(std::back_inserter(rows),
+                   "{:.3f},{},{:.6f},{:.6f},{:.6f},{:.4f},{},{:.6f}\n",
+                   t,
+                   k,
+                   j.p_W.x(),
+                   j.p_W.y(),
+                   j.p_W.z(),
+                   j.tension,
+                   j.on_drum ? 1 : 0,
+                   j.rest_length);
   }
   Write(*tether_, rows);
 }

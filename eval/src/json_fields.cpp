@@ -36,6 +36,8 @@ const nlohmann::json& JsonFile::At(const char* key) const {
   return json_[key];
 }
 
+bool JsonFile::Has(const char* key) const { return json_.contains(key); }
+
 double JsonFile::Number(const char* key) const {
   const nlohmann::json& value = At(key);
   if (value.is_null()) return std::numeric_limits<double>::quiet_NaN();  // NaN and inf are null

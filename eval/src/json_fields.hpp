@@ -22,6 +22,7 @@ class JsonFile {
   JsonFile(const std::filesystem::path& path, const std::string& schema);
 
   double Number(const char* key) const;
+  bool Has(const char* key) const;  ///< Whether the file has `key` (fields added later).
   /// A whole number in [0, high]; throws InputError naming the file and key otherwise.
   long long Count(const char* key, long long high) const;
   std::string Text(const char* key) const;

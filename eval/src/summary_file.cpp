@@ -30,6 +30,7 @@ void WriteSummaryFile(const std::filesystem::path& path, const SummaryFile& file
       {"step", s.step_s},
       {"steps", s.steps},
       {"tether_step_min", s.tether_step_min_s},
+      {"tether_step_max", s.tether_step_max_s},
       {"winch_mode", std::string(EnumName(file.winch_mode))},
       {"tracking", std::string(EnumName(s.tracking))},
       {"build", internal::BuildJson(file.build)},
@@ -54,6 +55,7 @@ SummaryFile ReadSummaryFile(const std::filesystem::path& path) {
   s.step_s = j.Number("step");
   s.steps = j.Count("steps", 1LL << 53);
   s.tether_step_min_s = j.Number("tether_step_min");
+  s.tether_step_max_s = j.Has("tether_step_max") ? j.Number("tether_step_max") : s.step_s;
   file.winch_mode = j.Enum<WinchMode>("winch_mode");
   s.tracking = j.Enum<TrackingMode>("tracking");
   file.build = j.Build();

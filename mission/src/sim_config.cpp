@@ -37,6 +37,7 @@ void SimConfig::Validate() const {
         "backend", std::to_string(static_cast<int>(backend)), EnumRule<TetherBackend>());
   RequirePositive("step", step_s);
   RequireAtLeast("ode_iterations", ode_iterations, 1);
+  RequirePositive("tether_max_step", tether_max_step_s);
   if (EnumName(ode_joint).empty())
     throw InputError(
         "ode_joint", std::to_string(static_cast<int>(ode_joint)), EnumRule<OdeJoint>());

@@ -88,6 +88,7 @@ class OdeTether final : public TetherPhysics {
   int element_count() const override { return static_cast<int>(elements_.size()); }
   std::string Divergence() const override;
   double min_step_s() const override { return min_step_s_; }
+  double max_step_s() const override { return max_step_s_; }
 
  private:
   struct Element {
@@ -146,6 +147,7 @@ class OdeTether final : public TetherPhysics {
   Eigen::Vector3d drum_force_ = Eigen::Vector3d::Zero();
   int contact_count_ = 0;
   double min_step_s_ = std::numeric_limits<double>::infinity();
+  double max_step_s_ = 0.0;
 };
 
 OdeTether::OdeTether(const TetherInit& init)
@@ -471,6 +473,7 @@ void OdeTether::AddContacts() {
 
 void OdeTether::Step(double dt) {
   min_step_s_ = std::min(min_step_s_, dt);
+  max_step_s_ = std::max(max_step_s_, dt);
   ApplyLength();
   ApplyStiffness();
   AddContacts();

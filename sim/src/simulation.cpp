@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <sstream>
 #include <thread>
 
@@ -373,6 +374,7 @@ Simulation::Impl::Impl(const Model& m, const Mission& mission_in, SimulationOpti
     init.p_W_joints = VShapeJoints(layout, uav.p_WA, Outlet(), initial_length);
   }
   init.contacts = contacts.get();
+  init.sync_steps = std::gcd(robot_every, RecordEvery(model.sim.tether_rate_hz, dt));
   tether = MakeTetherPhysics(model.sim.backend, init);
   if (!tether) {
     throw InputError("sim.backend",
@@ -958,6 +960,7 @@ SimSummary Simulation::summary() const {
   summary.step_s = s.dt;
   summary.steps = s.steps;
   summary.tether_step_min_s = std::min(s.dt, s.tether->min_step_s());
+  summary.tether_step_max_s = std::max(s.dt, s.tether->max_step_s());
   summary.message = s.message;
   return summary;
 }

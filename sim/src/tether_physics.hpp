@@ -33,6 +33,9 @@ struct TetherInit {
   /// deployed_length - joint_arc[K] (> 0).
   std::vector<Eigen::Vector3d> p_W_joints;
   const ContactGeometry* contacts = nullptr;  ///< Ground and map; nullptr for none.
+  /// The simulator reads the tether's shape and forces (recording, watchdogs) every this many
+  /// steps: a backend whose chain runs ahead of the world lets both meet there.
+  long long sync_steps = 1;
 };
 
 /// One hanging physical joint as recorded.
@@ -75,6 +78,9 @@ class TetherPhysics {
   /// Shortest step the backend has taken so far [s]: the physics step, or a shorter sub-step
   /// its stability limit asked for.
   virtual double min_step_s() const = 0;
+  /// Longest step the tether itself has taken so far [s]: the physics step, or a longer one for
+  /// a chain that runs ahead of the world between the simulator's reads of its shape.
+  virtual double max_step_s() const = 0;
 };
 
 /// The ODE backend: capsule bodies, ball joints, implicit damping motors, QuickStep.

@@ -65,22 +65,27 @@ std::string Watchdogs::Takeoff(const WatchdogState& state) const {
 }
 
 std::string Watchdogs::BelowGround(const WatchdogState& state) {
-  std::string what;
+  // The deepest point: -2 the UAV, -1 the UGV, k >= 0 tether joint k.
+  long long deepest_point = -3;
   double deepest = config_.below_ground_depth_m;
-  auto consider = [&](const Eigen::Vector3d& p, const std::string& name) {
+  auto consider = [&](const Eigen::Vector3d& p, long long point) {
     const double d = depth_(p);
     if (d > deepest) {
       deepest = d;
-      what = name;
+      deepest_point = point;
     }
   };
-  consider(state.p_WA, "the UAV");
-  consider(state.p_WG, "the UGV");
+  consider(state.p_WA, -2);
+  consider(state.p_WG, -1);
   if (state.p_W_joints != nullptr) {
     for (std::size_t k = 0; k < state.p_W_joints->size(); ++k) {
-      consider((*state.p_W_joints)[k], "tether joint " + std::to_string(k));
+      consider((*state.p_W_joints)[k], static_cast<long long>(k));
     }
   }
+  std::string what;
+  if (deepest_point == -2) what = "the UAV";
+  if (deepest_point == -1) what = "the UGV";
+  if (deepest_point >= 0) what = "tether joint " + std::to_string(deepest_point);
   if (what.empty()) {
     below_since_.reset();
     return "";

@@ -27,10 +27,11 @@ def test_the_series_come_back_as_arrays_with_one_row_per_record(short_run: marsu
     assert frames == len(tether["t"]) and tether["on_drum"].shape == (frames, joints)
     assert np.all(np.isnan(tether["joints"][tether["on_drum"]]))
     assert np.all(np.isfinite(tether["joints"][~tether["on_drum"]]))
-    # Rigid elements: consecutive hanging joints lie their rest length apart in every frame.
+    # Rigid elements: consecutive hanging joints lie their rest length apart in every frame,
+    # within the exact backend's projection tolerance (1e-6 m).
     hanging = ~tether["on_drum"][:, :-1] & ~tether["on_drum"][:, 1:]
     gaps = np.linalg.norm(np.diff(tether["joints"], axis=1), axis=2)
-    assert np.abs(gaps - tether["rest_length"][:, :-1])[hanging].max() < 1e-9
+    assert np.abs(gaps - tether["rest_length"][:, :-1])[hanging].max() < 2e-6
     assert list(short_run.events["event"][:1]) == ["start"]
     assert python_calls(lambda: short_run.tether) < 10
 

@@ -34,6 +34,11 @@ marsupial_test(sim_simulation_test
   DEPS marsupial::sim marsupial::eval
   LABEL unit)
 
+marsupial_test(sim_exact_multi_rate_test
+  SOURCES exact_multi_rate_test.cpp
+  DEPS marsupial::sim marsupial::catenary
+  LABEL unit)
+
 # The paper's scenarios and the theatre mission (needs ../shared/data): the `long` test flies
 # shortened missions on the ode backend; the `acceptance` test flies them whole (about an hour of
 # CPU): `ctest --preset dev -L acceptance`.

@@ -593,14 +593,14 @@ TEST(ExactChain, PaysOutAndReelsInWithoutJumps) {
 
 // Ground contacts at both ends of every element within `margin` of the plane z = 0.
 std::vector<ChainContact> GroundContacts(const ExactChain& chain, double margin) {
+  // As FindChainContacts lists them: by element from end B, each at its joint towards end B
+  // (so each joint once; end A's is held).
   std::vector<ChainContact> contacts;
   const int n = chain.size();
-  for (int i = 0; i < n; ++i) {
-    for (double side : {-0.5, 0.5}) {
-      const double s = side * chain.element_length(i);
-      const double z = (chain.center(i) + s * chain.axis(i)).z() - chain.params().radius;
-      if (z < margin) contacts.push_back({n - 1 - i, s, Vector3d::UnitZ(), z});
-    }
+  for (int i = n - 1; i >= 0; --i) {
+    const double s = 0.5 * chain.element_length(i);
+    const double z = (chain.center(i) + s * chain.axis(i)).z() - chain.params().radius;
+    if (z < margin) contacts.push_back({n - 1 - i, s, Vector3d::UnitZ(), z});
   }
   return contacts;
 }
@@ -626,23 +626,33 @@ TEST(ExactChain, LiesOnTheGroundWithoutSinking) {
   double deepest = 0.0;
   double worst_gap = 0.0;
   int touching = 0;
+  int solves_at_rest = 0;  // Contact re-solves in the last second.
+  int steps_at_rest = 0;
   for (double t = 0.0; t < 4.0; t += 0.005) {
     const ChainStepResult r =
         chain.Step(0.005, Held(p_a), Held(p_b), 0.0, GroundContacts(chain, 0.05), 0.5);
     ASSERT_EQ(r.status, ChainStepStatus::kOk);
     worst_gap = std::max(worst_gap, r.max_gap);
     touching = r.contacts;
+    if (t >= 3.0) {
+      solves_at_rest += r.contact_solves;
+      ++steps_at_rest;
+    }
     for (int j = 0; j <= n; ++j) {
       deepest = std::min(deepest, chain.JointPosition(j).z() - chain.params().radius);
     }
   }
   std::printf(
-      "deepest penetration %.2e m, %d contacts at rest, kinetic energy %.2e J, gap %.2e m\n",
+      "deepest penetration %.2e m, %d contacts at rest, kinetic energy %.2e J, gap %.2e m, "
+      "%.2f contact re-solves per step at rest\n",
       -deepest,
       touching,
       chain.KineticEnergy(),
-      worst_gap);
+      worst_gap,
+      static_cast<double>(solves_at_rest) / steps_at_rest);
   EXPECT_LT(worst_gap, 1e-12);
+  // Resting on the ground, the contacts start from the last step's forces and hold at once.
+  EXPECT_LE(solves_at_rest, 2 * steps_at_rest);
   EXPECT_GT(deepest, -0.002);
   EXPECT_GT(touching, 5);
   EXPECT_LT(chain.KineticEnergy(), 1e-4);

@@ -240,15 +240,17 @@ TEST_P(AirborneStart, StartShapeOfTheWrongSizeIsRefused) {
 TEST(Simulation, ExactBackendSubStepsAStepLongerThanItsLimit) {
   // Twice the chain's longest step: the world (UAV and chain together) moves in sub-steps within
   // the chain's limit; the summary's shortest tether step is the world's sub-step.
-  const Model model =
-      MakeModel(RobotConfig{}, TetherConfig{}, HoldingSim(TetherBackend::kExact, 0.02));
+  const double longest = 0.01;
+  SimConfig sim = HoldingSim(TetherBackend::kExact, 2.0 * longest);
+  sim.tether_max_step_s = longest;
+  const Model model = MakeModel(RobotConfig{}, TetherConfig{}, sim);
   const auto run = HoldingRun(model);
   while (run->Step() == SimStatus::kRunning) {
   }
   const SimSummary summary = run->summary();
   EXPECT_EQ(summary.status, SimStatus::kTimedOut) << summary.message;
-  EXPECT_DOUBLE_EQ(summary.step_s, 0.02);
-  EXPECT_LE(summary.tether_step_min_s, ExactChainParams{}.max_step_s);
+  EXPECT_DOUBLE_EQ(summary.step_s, 2.0 * longest);
+  EXPECT_LE(summary.tether_step_min_s, longest);
   EXPECT_LT((run->uav().p_WA - kHoldPoint).norm(), 0.01);
 }
 

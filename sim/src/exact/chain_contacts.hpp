@@ -9,10 +9,14 @@
 
 namespace marsupial::sim {
 
-/// Lists, for every element of `chain`, the ground plane at both element ends and the closest
-/// points of its axis and each voxel cube near it (`ContactGeometry::BoxesNear`; `caches` holds
-/// one region per element counted from end B and is resized to the chain) whose capsule gap of
-/// radius `radius` [m] is below `margin` [m]. `boxes` is scratch space.
+/// An identifier of a voxel cube (> 0; 0 is the ground) for ChainContact::feature.
+long long VoxelFeature(const ContactBox& box);
+
+/// Lists, for every element of `chain` from end B, the ground plane at the element's joint
+/// towards end B and the closest points of its axis and each voxel cube near it
+/// (`ContactGeometry::BoxesNear`; `caches` holds one region per element counted from end B and
+/// is resized to the chain) whose capsule gap of radius `radius` [m] is below `margin` [m].
+/// `boxes` is scratch space.
 void FindChainContacts(const ExactChain& chain,
                        const ContactGeometry& geometry,
                        double radius,

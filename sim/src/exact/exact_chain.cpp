@@ -26,6 +26,14 @@ constexpr int kMaxProjections = 8;
 // whatever the angle once it is shorter than this fraction of the merge length.
 constexpr double kMergeAlignment = 0.999;
 constexpr double kMergeFraction = 0.2;
+// Contact iterations stop once no contact's velocity changes by more than this [m/s], or after
+// this many re-solves.
+constexpr double kContactVelocityTolerance = 1e-5;
+constexpr int kContactIterations = 30;
+constexpr long long kGroundFeature = 0;  // ChainContact::feature of the ground plane.
+// Over-relaxation of the contact iterations: the step on each impulse is this times the one
+// the mobility bound gives (which undershoots: a resting chain's contacts share its tension).
+constexpr double kContactRelaxation = 1.5;
 
 // Transverse and axial inertia of a capsule of the given mass with a cylinder of `length`
 // (ODE's dMassSetCapsule scaled to the mass).
@@ -547,97 +555,134 @@ void ExactChain::BackSubstitute() {
   }
 }
 
-void ExactChain::SolveContacts(double h, double friction) {
-  // Projected iterations on the contact impulses, each followed by an exact re-solve of the
-  // chain with the same factorisation: the joints hold exactly whatever the contacts do.
-  active_contacts_ = 0;
+void ExactChain::WarmStart(const std::vector<ChainContact>& contacts) {
+  // A ground contact starts from the force of the last Step's ground contact of the same
+  // element nearest along its axis (a resting chain's weight barely changes), others from zero:
+  // around an obstacle the tension couples the contacts, the iterations move slowly there, and a
+  // start from the last Step's forces lags behind a sliding tether (its friction falls short of the
+  // capstan equation's). Both lists run by element from end B (as FindChainContacts gives them); a
+  // contact out of that order starts from zero.
+  contact_force_.assign(contacts.size(), Vector3d::Zero());
+  std::size_t k = 0;
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    const int e = contacts[c].element_from_b;
+    while (k < last_contacts_.size() && last_contacts_[k].element_from_b < e) ++k;
+    if (contacts[c].feature != kGroundFeature) continue;
+    double nearest = std::numeric_limits<double>::infinity();  // Along the axis [m].
+    for (std::size_t j = k; j < last_contacts_.size() && last_contacts_[j].element_from_b == e;
+         ++j) {
+      const double along = std::abs(last_contacts_[j].s - contacts[c].s);
+      if (last_contacts_[j].feature == kGroundFeature && along < nearest) {
+        nearest = along;
+        contact_force_[c] = last_contact_force_[j];
+      }
+    }
+  }
+  contacts_ = contacts;
+  contact_gap_.resize(contacts_.size());
+  for (std::size_t c = 0; c < contacts_.size(); ++c) contact_gap_[c] = contacts_[c].distance;
+}
+
+void ExactChain::PrepareContacts(double h) {
+  // Per contact, constant over the step's iterations: the arm from the element's centre, the
+  // free mobility of the element at the point times its number of contacts (an upper bound on
+  // the chain's, so the iterations undershoot and converge) and the normal velocity aimed at.
+  // The warm start's impulses go on the right-hand side before the factorisation.
   const int n = size();
-  contact_impulse_.assign(contacts_.size(), Vector3d::Zero());
   element_impulse_.assign(n, Vector3d::Zero());
-  std::vector<int>& per_element = contacts_per_element_;
-  per_element.assign(n, 0);
-  int live = 0;
+  contacts_per_element_.assign(n, 0);
+  live_contacts_ = 0;
   for (const ChainContact& contact : contacts_) {
     const int i = n - 1 - contact.element_from_b;
     if (i >= 0 && i < n) {
-      ++per_element[i];
-      ++live;
+      ++contacts_per_element_[i];
+      ++live_contacts_;
     }
   }
-  if (live == 0) return;
-  rhs_base_ = rhs_;
-  auto arm_of = [&](const ChainContact& contact, int i) -> Vector3d {
-    return std::clamp(contact.s, -0.5 * l_[i], 0.5 * l_[i]) * a_axis_[i];
-  };
-  auto point_velocity = [&](const ChainContact& contact, int i) -> Vector3d {
-    const Vector3d v_center =
-        free_v_[i] +
-        minv_[i] * (sol_[ImpulseRow(i)] - sol_[ImpulseRow(i + 1)] + element_impulse_[i]);
-    return v_center + sol_[SpinRow(i)].cross(arm_of(contact, i));
-  };
-  // Per contact, constant over the iterations: the arm from the element's centre, the free
-  // mobility of the element at the point times its number of contacts (an upper bound on the
-  // chain's, so the iterations undershoot and converge) and the normal velocity aimed at.
+  if (live_contacts_ == 0) return;
+  contact_impulse_.resize(contacts_.size());
   contact_arm_.resize(contacts_.size());
   contact_mobility_.resize(contacts_.size());
   contact_target_.resize(contacts_.size());
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    contact_impulse_[c] = h * contact_force_[c];
     const int i = n - 1 - contacts_[c].element_from_b;
     if (i < 0 || i >= n) continue;
-    const Vector3d arm = arm_of(contacts_[c], i);
+    const Vector3d arm = std::clamp(contacts_[c].s, -0.5 * l_[i], 0.5 * l_[i]) * a_axis_[i];
     const double inertia = inertia_t_[i] + h * 2.0 * params_.joint_damping;
     contact_arm_[c] = arm;
-    contact_mobility_[c] = (minv_[i] + arm.squaredNorm() / inertia) * per_element[i];
+    contact_mobility_[c] =
+        (minv_[i] + arm.squaredNorm() / inertia) * contacts_per_element_[i] / kContactRelaxation;
     const double gap = contact_gap_[c];
     contact_target_[c] = gap >= 0.0 ? -gap / h : -0.2 * gap / h;
   }
-  constexpr int kIterations = 30;
-  for (int iteration = 0; iteration <= kIterations; ++iteration) {
-    bool changed = false;
+  rhs_base_ = rhs_;
+  AddContactImpulses();
+}
+
+void ExactChain::AddContactImpulses() {
+  const int n = size();
+  element_impulse_.assign(n, Vector3d::Zero());
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    const int i = n - 1 - contacts_[c].element_from_b;
+    if (i < 0 || i >= n) continue;
+    const Vector3d dv = minv_[i] * contact_impulse_[c];
+    element_impulse_[i] += contact_impulse_[c];
+    rhs_[ImpulseRow(i)] += dv;
+    rhs_[ImpulseRow(i + 1)] -= dv;
+    rhs_[SpinRow(i)] += contact_arm_[c].cross(contact_impulse_[c]);
+  }
+}
+
+void ExactChain::SolveContacts(double h, double friction) {
+  // Projected Jacobi iterations on the contact impulses, each followed by an exact re-solve of
+  // the chain with the same factorisation: the joints hold exactly whatever the contacts do.
+  // They stop once no contact's velocity would change by more than kContactVelocityTolerance,
+  // keeping the impulses the chain was solved with.
+  active_contacts_ = 0;
+  if (live_contacts_ == 0) return;
+  const int n = size();
+  auto point_velocity = [&](std::size_t c, int i) -> Vector3d {
+    const Vector3d v_center =
+        free_v_[i] +
+        minv_[i] * (sol_[ImpulseRow(i)] - sol_[ImpulseRow(i + 1)] + element_impulse_[i]);
+    return v_center + sol_[SpinRow(i)].cross(contact_arm_[c]);
+  };
+  contact_next_.resize(contacts_.size());
+  for (int iteration = 0; iteration < kContactIterations; ++iteration) {
+    double change = 0.0;  // Largest velocity change the update would make [m/s].
     for (std::size_t c = 0; c < contacts_.size(); ++c) {
-      const ChainContact& contact = contacts_[c];
-      const int i = n - 1 - contact.element_from_b;
+      const int i = n - 1 - contacts_[c].element_from_b;
+      contact_next_[c] = contact_impulse_[c];
       if (i < 0 || i >= n) continue;
-      const Vector3d v_center =
-          free_v_[i] +
-          minv_[i] * (sol_[ImpulseRow(i)] - sol_[ImpulseRow(i + 1)] + element_impulse_[i]);
-      const Vector3d u = v_center + sol_[SpinRow(i)].cross(contact_arm_[c]);
+      const Vector3d u = point_velocity(c, i);
       const double mobility = contact_mobility_[c];
-      const Vector3d& normal = contact.n_W;
-      const double target = contact_target_[c];
+      const Vector3d& normal = contacts_[c].n_W;
       const Vector3d impulse = contact_impulse_[c];
       const double lambda_n =
-          std::max(0.0, impulse.dot(normal) - (u.dot(normal) - target) / mobility);
+          std::max(0.0, impulse.dot(normal) - (u.dot(normal) - contact_target_[c]) / mobility);
       Vector3d tangent = impulse - impulse.dot(normal) * normal;
       tangent -= (u - u.dot(normal) * normal) / mobility;
       const double limit = friction * lambda_n;
       const double norm = tangent.norm();
       if (norm > limit) tangent *= norm > 0.0 ? limit / norm : 0.0;
-      const Vector3d updated = lambda_n * normal + tangent;
-      if ((updated - impulse).norm() > 1e-12 * (1.0 + updated.norm())) changed = true;
-      contact_impulse_[c] = updated;
+      contact_next_[c] = lambda_n * normal + tangent;
+      change = std::max(change, (contact_next_[c] - impulse).norm() * mobility);
     }
-    if (iteration > 0 && !changed) break;
-    // Re-solve the chain with the contact impulses on the right-hand side.
+    if (change <= kContactVelocityTolerance) break;
+    contact_impulse_.swap(contact_next_);
     rhs_ = rhs_base_;
-    element_impulse_.assign(n, Vector3d::Zero());
-    for (std::size_t c = 0; c < contacts_.size(); ++c) {
-      const int i = n - 1 - contacts_[c].element_from_b;
-      if (i < 0 || i >= n) continue;
-      const Vector3d dv = minv_[i] * contact_impulse_[c];
-      element_impulse_[i] += contact_impulse_[c];
-      rhs_[ImpulseRow(i)] += dv;
-      rhs_[ImpulseRow(i + 1)] -= dv;
-      rhs_[SpinRow(i)] += contact_arm_[c].cross(contact_impulse_[c]);
-    }
+    AddContactImpulses();
     Solve();
     BackSubstitute();
+    ++contact_solves_;
   }
-  // Gaps left for the next solve of this Step.
+  // Gaps left for the next solve of this Step, and the forces the next one starts from.
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    contact_force_[c] = contact_impulse_[c] / h;
     const int i = n - 1 - contacts_[c].element_from_b;
     if (i < 0 || i >= n) continue;
-    contact_gap_[c] += h * contacts_[c].n_W.dot(point_velocity(contacts_[c], i));
+    contact_gap_[c] += h * contacts_[c].n_W.dot(point_velocity(c, i));
     if (contact_impulse_[c].squaredNorm() > 0.0) ++active_contacts_;
   }
 }
@@ -669,6 +714,10 @@ void ExactChainParams::Validate() const {
           max_element_ratio,
           "must be >= 1 + min_element_ratio");
   Require(erp > 0 && erp <= 1, "erp", erp, "must be in (0, 1]");
+  Require(finite(projection_tolerance) && projection_tolerance >= 0,
+          "projection_tolerance",
+          projection_tolerance,
+          "must be >= 0");
   Require(step_safety > 0 && step_safety <= 1, "step_safety", step_safety, "must be in (0, 1]");
   Require(finite(max_step_s) && max_step_s > 0, "max_step_s", max_step_s, "must be > 0");
   Require(gravity.allFinite(), "gravity", gravity.norm(), "must be finite");
@@ -719,6 +768,7 @@ ExactChain::ExactChain(const ExactChainParams& params, const std::vector<Vector3
   // Bring the element at end A within its length bounds.
   while (SplitOrMerge()) {
   }
+  stable_step_ = ComputeStableStep();
   end_a_ = {p_W_joints.front(), Vector3d::Zero(), Vector3d::Zero(), Matrix3d::Zero()};
   end_b_ = {p_W_joints.back(), Vector3d::Zero(), Vector3d::Zero(), Matrix3d::Zero()};
 }
@@ -775,7 +825,7 @@ double ExactChain::PotentialEnergy() const {
   return e;
 }
 
-double ExactChain::StableStep() const {
+double ExactChain::ComputeStableStep() const {
   // An element turning by theta against tension T feels the explicit geometric torque K theta,
   // K = T l, on its transverse inertia I, with the joint damping C (implicit) on its relative
   // rotation. Symplectic Euler with implicit damping is stable while h^2 K < 4 I + 2 h C, i.e.
@@ -834,17 +884,17 @@ ChainStepResult ExactChain::Step(double dt,
   result.step_s = dt / result.substeps;
   Vector3d impulse_a = Vector3d::Zero();
   Vector3d impulse_b = Vector3d::Zero();
-  contacts_ = contacts;
-  contact_gap_.resize(contacts_.size());
-  for (std::size_t c = 0; c < contacts_.size(); ++c) {
-    contact_gap_[c] = contacts_[c].distance;
-  }
+  WarmStart(contacts);
+  contact_solves_ = 0;
   for (int s = 0; s < result.substeps; ++s) {
     SubStep(result.step_s, payout_rate, friction);
     impulse_a -= result.step_s * force_.front();
     impulse_b += result.step_s * force_.back();
   }
+  last_contacts_.swap(contacts_);
+  last_contact_force_.swap(contact_force_);
   result.contacts = active_contacts_;
+  result.contact_solves = contact_solves_;
   result.f_W_a = impulse_a / dt;
   result.f_W_b = impulse_b / dt;
   if (!gaps_current_) ComputeGaps();
@@ -998,9 +1048,9 @@ void ExactChain::SubStep(double h, double payout_rate, double friction) {
   const int n = size();
   if (!gaps_current_) ComputeGaps();
   BuildSystem(h, payout_rate);
+  PrepareContacts(h);
   Factor(h);
   BackSubstitute();
-  element_impulse_.assign(n, Vector3d::Zero());
   SolveContacts(h, friction);
 
   // New velocities, then positions, axes and joint gaps.
@@ -1040,7 +1090,11 @@ void ExactChain::SubStep(double h, double payout_rate, double friction) {
     SplitOrMerge();
     gaps_current_ = false;
   }
-  if (params_.stabilisation == JointStabilisation::kProjection) Project();
+  if (params_.stabilisation == JointStabilisation::kProjection) {
+    if (!gaps_current_) ComputeGaps();
+    if (gap_max_ > params_.projection_tolerance) Project();
+  }
+  stable_step_ = ComputeStableStep();
 }
 
 double ExactChain::NominalLength(int from_b) const {

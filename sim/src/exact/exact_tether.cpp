@@ -26,6 +26,7 @@ constexpr double kMaxSpeed = 200.0;  // [m/s] faster is divergence.
 // [m/s].
 constexpr double kLengthTimeConstant = 0.5;
 constexpr double kMaxLengthCorrection = 0.05;
+constexpr double kProjectionTolerance = 1e-6;  // [m]
 
 Eigen::Vector3d ToEigen(const dReal* v) { return {v[0], v[1], v[2]}; }
 
@@ -56,12 +57,18 @@ class ExactTether final : public TetherPhysics {
   int element_count() const override { return chain_->size(); }
   std::string Divergence() const override { return divergence_; }
   double min_step_s() const override { return min_step_s_; }
+  double max_step_s() const override { return chain_step_max_s_; }
 
  private:
   ChainEnd EndOf(const TetherAnchor& anchor, bool free) const;
-  // One chain solve and one world step of h [s], the winch at `fraction` of the step's change
-  // towards `target` [m] by its end.
-  void SubStep(double h, double target, double fraction);
+  // World steps of dt [s] the chain's next step spans.
+  int ChainSpan(double dt) const;
+  // One chain step of h [s] from the bodies' present state, paying out at `payout_rate` [m/s].
+  void AdvanceChain(double h, double payout_rate, bool uav_free);
+  // The chain and the world together over dt [s], in sub-steps below the chain's limit.
+  void LockStep(double dt, double payout_rate, bool uav_free);
+  // One world step of h [s] with the tether's end force on the UAV.
+  void WorldStep(double h, bool uav_free);
 
   const Model* model_ = nullptr;
   dWorldID world_ = nullptr;
@@ -71,14 +78,18 @@ class ExactTether final : public TetherPhysics {
   std::unique_ptr<ExactChain> chain_;
   double target_length_ = 0.0;
   double winch_length_ = 0.0;  // The length the winch has paid out [m].
-  double winch_start_ = 0.0;   // The winch's length at the start of the step [m].
+  long long sync_steps_ = 1;   // The chain's steps end at multiples of this many world steps.
+  long long steps_ = 0;        // World steps taken.
+  int ahead_steps_ = 0;        // World steps the chain is ahead of the world.
   std::vector<ChainContact> chain_contacts_;
-  std::vector<ContactCache> caches_;  // By element index from the UAV.
+  mutable std::vector<Eigen::Vector3d> joint_positions_;  // HangingJoints' scratch space.
+  std::vector<ContactCache> caches_;                      // By element index from the UAV.
   std::vector<ContactBox> boxes_;
   Eigen::Vector3d uav_force_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d drum_force_ = Eigen::Vector3d::Zero();
   int contact_count_ = 0;
   double min_step_s_ = std::numeric_limits<double>::infinity();
+  double chain_step_max_s_ = 0.0;
   std::string divergence_;
 };
 
@@ -90,7 +101,7 @@ ExactTether::ExactTether(const TetherInit& init)
       contacts_(init.contacts),
       target_length_(init.deployed_length),
       winch_length_(init.deployed_length),
-      winch_start_(init.deployed_length) {
+      sync_steps_(std::max(1LL, init.sync_steps)) {
   // The chain runs from the outlet (end A, where it pays out) to the UAV (end B).
   std::vector<Eigen::Vector3d> joints(init.p_W_joints.rbegin(), init.p_W_joints.rend());
   ExactChainParams params = ExactChainParamsFrom(model_->tether);
@@ -98,6 +109,10 @@ ExactTether::ExactTether(const TetherInit& init)
   params.rest_lengths_from_b = model_->layout.element_lengths;
   // The drum holds the tether's twist at the outlet.
   params.end_a_twist_damping = model_->tether.joint_damping;
+  params.max_step_s = model_->sim.tether_max_step_s;
+  // Gaps below this are closed through the next step's velocity: inside the 1e-5 m the recorded
+  // joints keep their rest lengths to, without a projection's cost.
+  params.projection_tolerance = kProjectionTolerance;
   chain_ = std::make_unique<ExactChain>(params, joints);
   dWorldSetQuickStepNumIterations(world_, model_->sim.ode_iterations);
 }
@@ -132,15 +147,50 @@ ChainEnd ExactTether::EndOf(const TetherAnchor& anchor, bool free) const {
   return end;
 }
 
+int ExactTether::ChainSpan(double dt) const {
+  // As many world steps as the chain's stable step holds, ending at the next sync point.
+  const double stable = chain_->StableStep();
+  if (stable < 2.0 * dt) return 1;
+  const long long to_sync = sync_steps_ - steps_ % sync_steps_;
+  const long long span = std::min(static_cast<long long>(std::floor(stable / dt + 1e-9)), to_sync);
+  return static_cast<int>(std::max(1LL, span));
+}
+
 void ExactTether::Step(double dt) {
-  // The chain's stability limit may be shorter than the simulator's step: the world then moves
-  // in as many equal sub-steps, the UAV under the controllers' force and torque of the step and
-  // the tether's end force of each sub-step, so the UAV and the chain's end move together.
+  const bool uav_free = dBodyGetNumJoints(uav_.body) == 0 && !dBodyIsKinematic(uav_.body);
+  double target = std::clamp(target_length_, 0.0, model_->layout.total_length());
+  // A winch cannot reel in past taut against an end that cannot move.
+  if (!uav_free) {
+    const double taut = (EndOf(uav_, false).p_W - EndOf(drum_, false).p_W).norm() + 1e-3;
+    target = std::max(target, taut);
+  }
+  const double payout_rate = (target - winch_length_) / dt;
+  if (ahead_steps_ == 0) {
+    const int span = ChainSpan(dt);
+    if (span > 1) {
+      AdvanceChain(span * dt, payout_rate, uav_free);
+      ahead_steps_ = span;
+    }
+  }
+  if (ahead_steps_ > 0) {
+    // The chain is ahead: the world catches up under the chain's mean end force of its step.
+    --ahead_steps_;
+    WorldStep(dt, uav_free);
+  } else {
+    LockStep(dt, payout_rate, uav_free);
+  }
+  winch_length_ = target;
+  ++steps_;
+}
+
+void ExactTether::LockStep(double dt, double payout_rate, bool uav_free) {
+  // The chain's stability limit is shorter than two steps: the world moves in as many equal
+  // sub-steps as the limit needs, the UAV under the controllers' force and torque of the step
+  // and the tether's end force of each sub-step, so the UAV and the chain's end move together.
   const int substeps = std::max(1, static_cast<int>(std::ceil(dt / chain_->StableStep() - 1e-9)));
   const double h = dt / substeps;
   const Eigen::Vector3d uav_force = ToEigen(dBodyGetForce(uav_.body));
   const Eigen::Vector3d uav_torque = ToEigen(dBodyGetTorque(uav_.body));
-  const double target = std::clamp(target_length_, 0.0, model_->layout.total_length());
   Eigen::Vector3d impulse_uav = Eigen::Vector3d::Zero();
   Eigen::Vector3d impulse_drum = Eigen::Vector3d::Zero();
   for (int s = 0; s < substeps; ++s) {
@@ -148,7 +198,9 @@ void ExactTether::Step(double dt) {
       dBodyAddForce(uav_.body, uav_force.x(), uav_force.y(), uav_force.z());
       dBodyAddTorque(uav_.body, uav_torque.x(), uav_torque.y(), uav_torque.z());
     }
-    SubStep(h, target, (s + 1.0) / substeps);
+    AdvanceChain(h, payout_rate, uav_free);
+    winch_length_ += h * payout_rate;
+    WorldStep(h, uav_free);
     impulse_uav += h * uav_force_;
     impulse_drum += h * drum_force_;
     if (!divergence_.empty()) break;
@@ -157,23 +209,18 @@ void ExactTether::Step(double dt) {
   drum_force_ = impulse_drum / dt;
 }
 
-void ExactTether::SubStep(double h, double target, double fraction) {
+void ExactTether::AdvanceChain(double h, double payout_rate, bool uav_free) {
   // Ends: the outlet moves with the (kinematic) UGV; the UAV is free unless joined to something.
-  const bool uav_free = dBodyGetNumJoints(uav_.body) == 0 && !dBodyIsKinematic(uav_.body);
+  // Over the step both move with their velocity and acceleration of its start, the UAV also by
+  // its mobility under the tether's impulse.
   const ChainEnd drum = EndOf(drum_, false);
   const ChainEnd uav = EndOf(uav_, uav_free);
-  // A winch cannot reel in past taut against an end that cannot move.
-  if (!uav_free) target = std::max(target, (uav.p_W - drum.p_W).norm() + 1e-3);
   // The winch's length along the step, linear in time, plus a slow, bounded correction of what
   // the chain has drifted from it (the outlet element held at its shortest length): the chain's
   // length follows the winch's without a jump.
-  const double winch_next = winch_start_ + fraction * (target - winch_start_);
   const double drift = winch_length_ - chain_->length();
   const double correction =
       std::clamp(drift / kLengthTimeConstant, -kMaxLengthCorrection, kMaxLengthCorrection);
-  const double payout = (winch_next - winch_length_) / h + correction;
-  winch_length_ = winch_next;
-  if (fraction >= 1.0) winch_start_ = winch_length_;
   chain_contacts_.clear();
   if (contacts_ != nullptr && (contacts_->plane_z() || contacts_->has_map())) {
     double speed = 0.0;
@@ -186,10 +233,10 @@ void ExactTether::SubStep(double h, double target, double fraction) {
                       &boxes_,
                       &chain_contacts_);
   }
-  const ChainStepResult r =
-      chain_->Step(h, drum, uav, payout, chain_contacts_, model_->tether.friction);
+  const ChainStepResult r = chain_->Step(
+      h, drum, uav, payout_rate + correction, chain_contacts_, model_->tether.friction);
   contact_count_ = r.contacts;
-  min_step_s_ = std::min(min_step_s_, h);  // the world's sub-step, shared by the UAV and chain
+  chain_step_max_s_ = std::max(chain_step_max_s_, h);
   uav_force_ = r.f_W_b;
   drum_force_ = r.f_W_a;
   if (r.status != ChainStepStatus::kOk && divergence_.empty()) {
@@ -205,13 +252,20 @@ void ExactTether::SubStep(double h, double target, double fraction) {
       divergence_ = why.str();
     }
   }
-  // The UAV feels the tether's mean force over the sub-step at its anchor; the kinematic UGV
-  // does not move from it.
-  const Eigen::Vector3d p = uav.p_W;
-  if (uav_free)
+}
+
+void ExactTether::WorldStep(double h, bool uav_free) {
+  // The UAV feels the tether's mean force over the chain's step at its anchor; the kinematic
+  // UGV does not move from it.
+  if (uav_free) {
+    dVector3 p_W;
+    dBodyGetRelPointPos(uav_.body, uav_.p_BA.x(), uav_.p_BA.y(), uav_.p_BA.z(), p_W);
+    const Eigen::Vector3d p = ToEigen(p_W);
     dBodyAddForceAtPos(
         uav_.body, uav_force_.x(), uav_force_.y(), uav_force_.z(), p.x(), p.y(), p.z());
+  }
   dWorldQuickStep(world_, h);
+  min_step_s_ = std::min(min_step_s_, h);
 }
 
 void ExactTether::HangingJoints(std::vector<TetherJointState>* joints) const {
@@ -224,6 +278,9 @@ void ExactTether::HangingJoints(std::vector<TetherJointState>* joints) const {
   // The chain's elements end at the tether's joints (it splits and merges there) and its length
   // follows the winch's.
   const double length = chain.length();
+  std::vector<Eigen::Vector3d>& p_W = joint_positions_;  // Of the chain's joints.
+  p_W.resize(n + 1);
+  for (int k = 0; k <= n; ++k) p_W[k] = chain.JointPosition(k);
   int j = n;           // Chain joint at the UAV side of the current element.
   double arc_j = 0.0;  // Its arc length from the UAV.
   for (std::size_t k = 0; k < layout.joint_arc.size(); ++k) {
@@ -236,12 +293,12 @@ void ExactTether::HangingJoints(std::vector<TetherJointState>* joints) const {
       --j;
     }
     if (j == 0) {
-      joints->push_back({chain.JointPosition(0), chain.Tension(0), std::max(0.0, rest)});
+      joints->push_back({p_W[0], chain.Tension(0), std::max(0.0, rest)});
       continue;
     }
     const double l = chain.element_length(j - 1);
     const double f = std::clamp((s - arc_j) / l, 0.0, 1.0);
-    const Eigen::Vector3d p = (1.0 - f) * chain.JointPosition(j) + f * chain.JointPosition(j - 1);
+    const Eigen::Vector3d p = (1.0 - f) * p_W[j] + f * p_W[j - 1];
     const double t = (1.0 - f) * chain.Tension(j) + f * chain.Tension(j - 1);
     joints->push_back({p, t, std::max(0.0, rest)});
   }
@@ -311,6 +368,19 @@ void SegmentBoxClosest(const Eigen::Vector3d& a,
   *on_box = on_segment->cwiseMax(lo).cwiseMin(hi);
 }
 
+long long VoxelFeature(const ContactBox& box) {
+  // The cube's integer coordinates in units of its size, packed 21 bits each (offset so they
+  // are positive), plus one to leave 0 for the ground.
+  constexpr long long kOffset = 1LL << 20;
+  constexpr long long kMask = (1LL << 21) - 1;
+  long long key = 0;
+  for (int k = 0; k < 3; ++k) {
+    const long long i = std::llround(box.centre[k] / box.size - 0.5) + kOffset;
+    key = (key << 21) | (i & kMask);
+  }
+  return key + 1;
+}
+
 void FindChainContacts(const ExactChain& chain,
                        const ContactGeometry& geometry,
                        double radius,
@@ -329,12 +399,9 @@ void FindChainContacts(const ExactChain& chain,
     const Eigen::Vector3d a = c - half * u;
     const Eigen::Vector3d b = c + half * u;
     if (const auto plane = geometry.plane_z()) {
-      for (const double s : {-half, half}) {
-        const double gap = (c + s * u).z() - radius - *plane;
-        if (gap < margin) {
-          contacts->push_back({from_b, s, Eigen::Vector3d::UnitZ(), gap});
-        }
-      }
+      // Each joint once, on the element before it from end A (the outlet, joint 0, is held).
+      const double gap = b.z() - radius - *plane;
+      if (gap < margin) contacts->push_back({from_b, half, Eigen::Vector3d::UnitZ(), gap});
     }
     if (!geometry.has_map()) continue;
     geometry.BoxesNear(a, b, radius, margin, &(*caches)[from_b], boxes);
@@ -356,7 +423,7 @@ void FindChainContacts(const ExactChain& chain,
         gap = -(0.5 * box.size - std::abs(rel[axis])) - radius;
       }
       if (gap < margin) {
-        contacts->push_back({from_b, (p - c).dot(u), normal, gap});
+        contacts->push_back({from_b, (p - c).dot(u), normal, gap, VoxelFeature(box)});
       }
     }
   }

@@ -146,8 +146,11 @@ struct SimConfig {
   TetherBackend backend = TetherBackend::kExact;  ///< Tether physics.
   double step_s = 0.001;                          ///< Physics step [s], > 0.
   int ode_iterations = 50;                        ///< QuickStep iterations (ode backend), >= 1.
-  OdeJoint ode_joint = OdeJoint::kBall;           ///< Element-to-element joints (ode backend).
-  TrackingMode tracking = TrackingMode::kAuto;    ///< How the mission is followed.
+  /// Longest step of the exact backend's chain [s], > 0: within its stability limit it runs
+  /// ahead of the world by up to this (step_s or less: lock-step with the world).
+  double tether_max_step_s = 0.02;
+  OdeJoint ode_joint = OdeJoint::kBall;         ///< Element-to-element joints (ode backend).
+  TrackingMode tracking = TrackingMode::kAuto;  ///< How the mission is followed.
   /// Source of the winch's target length when tracking waypoints (a trajectory's is its law's).
   WinchMode winch_mode = WinchMode::kRtta;
   double rtta_k = 1.05;  ///< rtta: target length = k x outlet-to-UAV distance, >= 1.
@@ -182,6 +185,7 @@ void VisitFields(SimConfig& c, V&& v) {
   v("backend", c.backend);
   v("step", c.step_s);
   v("ode_iterations", c.ode_iterations);
+  v("tether_max_step", c.tether_max_step_s);
   v("ode_joint", c.ode_joint);
   v("tracking", c.tracking);
   v("winch_mode", c.winch_mode);

@@ -13,7 +13,7 @@ namespace marsupial::sim {
 
 /// How the joints are kept closed against the drift of each step.
 enum class JointStabilisation {
-  kProjection,  ///< Positions projected back onto the joints after each step (gaps ~1e-13 m).
+  kProjection,  ///< Positions projected back onto the joints (gaps below projection_tolerance).
   kBaumgarte,   ///< A velocity bias of erp x gap / step, as ODE does (gaps O(step^2)).
 };
 
@@ -41,7 +41,10 @@ struct ExactChainParams {
   /// than (max_element_ratio - 1) times the next nominal length; >= 1 + min ratio.
   double max_element_ratio = 2.0;
   JointStabilisation stabilisation = JointStabilisation::kProjection;
-  double erp = 0.2;          ///< Fraction of a gap removed per step under kBaumgarte, in (0, 1].
+  double erp = 0.2;  ///< Fraction of a gap removed per step under kBaumgarte, in (0, 1].
+  /// Under kProjection, the positions are projected once a joint gap exceeds this [m], >= 0;
+  /// smaller gaps are closed through the next step's velocity.
+  double projection_tolerance = 0.0;
   double step_safety = 0.8;  ///< Fraction of the tension stability limit used as step, in (0, 1].
   double max_step_s = 0.01;  ///< Longest step, for accuracy [s], > 0.
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -kGravity);  ///< [m/s^2].
@@ -70,6 +73,9 @@ struct ChainContact {
   double s = 0.0;          ///< Point on the element's axis from its centre [m], in [-l/2, l/2].
   Eigen::Vector3d n_W = Eigen::Vector3d::UnitZ();  ///< Unit normal out of the obstacle.
   double distance = 0.0;  ///< Gap between the capsule surface and the obstacle [m], < 0 inside.
+  /// What is touched (0 the ground, else one voxel cube): a contact warm-starts from the last
+  /// Step's contact of the same element with the same feature.
+  long long feature = 0;
 };
 
 enum class ChainStepStatus {
@@ -84,8 +90,9 @@ struct ChainStepResult {
   Eigen::Vector3d f_W_b = Eigen::Vector3d::Zero();  ///< Mean force of the tether on end B [N].
   int substeps = 0;                                 ///< Solves done.
   int contacts = 0;                                 ///< Contacts that pushed in the last solve.
-  double step_s = 0.0;                              ///< Step used by each solve [s].
-  double max_gap = 0.0;                             ///< Largest joint gap after the step [m].
+  int contact_solves = 0;  ///< Re-solves of the chain the contacts took, over all sub-steps.
+  double step_s = 0.0;     ///< Step used by each solve [s].
+  double max_gap = 0.0;    ///< Largest joint gap after the step [m].
 };
 
 /// A chain of N capsules (end A = element 0's first joint, end B = element N-1's last joint).
@@ -113,7 +120,7 @@ class ExactChain {
 
   /// The step Step uses: step_safety times the stability limit for the tensions of the last
   /// solve, at most max_step_s [s].
-  double StableStep() const;
+  double StableStep() const { return stable_step_; }
 
   int size() const { return static_cast<int>(l_.size()); }  ///< Elements.
   double length() const;                                    ///< Total length [m].
@@ -148,12 +155,16 @@ class ExactChain {
   void Factor(double h);
   void Solve();
   void BackSubstitute();
+  void WarmStart(const std::vector<ChainContact>& contacts);
+  void PrepareContacts(double h);
+  void AddContactImpulses();
   void SolveContacts(double h, double friction);
   void UpdateInertia(int i);
   void Project();
   bool SplitOrMerge();
   double NominalLength(int from_b) const;  // Rest length of the element from_b-th from end B.
   double ComputeGaps();
+  double ComputeStableStep() const;
 
   ExactChainParams params_;
   // Elements, end A first.
@@ -182,15 +193,19 @@ class ExactChain {
   // Workspace of the projection (N + 1 blocks).
   std::vector<Eigen::Matrix3d> proj_dinv_, proj_lower_;
   std::vector<Eigen::Vector3d> proj_sol_;
-  // Contacts of the current Step, their gaps left and their impulses.
-  std::vector<ChainContact> contacts_;
+  // Contacts of the current Step, their gaps left, their impulses, the impulses of the next
+  // iteration and the forces the next solve starts from; those of the last Step.
+  std::vector<ChainContact> contacts_, last_contacts_;
   std::vector<double> contact_gap_;
-  std::vector<Eigen::Vector3d> contact_impulse_;
+  std::vector<Eigen::Vector3d> contact_impulse_, contact_next_, contact_force_, last_contact_force_;
+  int live_contacts_ = 0;
   std::vector<Eigen::Vector3d> rhs_base_, element_impulse_;
   std::vector<int> contacts_per_element_;
   std::vector<Eigen::Vector3d> contact_arm_;
   std::vector<double> contact_mobility_, contact_target_;
   int active_contacts_ = 0;
+  int contact_solves_ = 0;    // Re-solves of the current Step.
+  double stable_step_ = 0.0;  // StableStep of the present state [s].
 };
 
 }  // namespace marsupial::sim

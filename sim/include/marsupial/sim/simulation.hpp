@@ -35,6 +35,9 @@ struct SimSummary {
   /// Shortest step the tether backend took [s]: step_s, or shorter sub-steps of the exact
   /// backend where the tether's tension needed them.
   double tether_step_min_s = 0.0;
+  /// Longest step the tether took [s]: step_s, or the exact chain's own longer step where it
+  /// runs ahead of the world.
+  double tether_step_max_s = 0.0;
   std::string message;  ///< Why it stopped when not completed (the divergence's step and reason).
 };
 
