@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <sstream>
 #include <thread>
 
@@ -374,7 +373,7 @@ Simulation::Impl::Impl(const Model& m, const Mission& mission_in, SimulationOpti
     init.p_W_joints = VShapeJoints(layout, uav.p_WA, Outlet(), initial_length);
   }
   init.contacts = contacts.get();
-  init.sync_steps = std::gcd(robot_every, RecordEvery(model.sim.tether_rate_hz, dt));
+  init.sync_steps = {robot_every, RecordEvery(model.sim.tether_rate_hz, dt)};
   tether = MakeTetherPhysics(model.sim.backend, init);
   if (!tether) {
     throw InputError("sim.backend",

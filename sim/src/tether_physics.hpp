@@ -1,6 +1,7 @@
 // TetherPhysics: the interface every tether backend (ode, exact) implements inside the simulator.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,9 +34,9 @@ struct TetherInit {
   /// deployed_length - joint_arc[K] (> 0).
   std::vector<Eigen::Vector3d> p_W_joints;
   const ContactGeometry* contacts = nullptr;  ///< Ground and map; nullptr for none.
-  /// The simulator reads the tether's shape and forces (recording, watchdogs) every this many
-  /// steps: a backend whose chain runs ahead of the world lets both meet there.
-  long long sync_steps = 1;
+  /// The simulator records the tether's forces and shape every sync_steps[0] and sync_steps[1]
+  /// steps: a backend whose chain runs ahead of the world lets both meet at each of them.
+  std::array<long long, 2> sync_steps = {1, 1};
 };
 
 /// One hanging physical joint as recorded.

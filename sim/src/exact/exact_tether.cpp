@@ -1,6 +1,7 @@
 // The exact tether backend: ExactChain between the drum outlet and the UAV, coupled to the ODE
 // bodies through their mobility at the anchors.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -77,10 +78,10 @@ class ExactTether final : public TetherPhysics {
   const ContactGeometry* contacts_ = nullptr;
   std::unique_ptr<ExactChain> chain_;
   double target_length_ = 0.0;
-  double winch_length_ = 0.0;  // The length the winch has paid out [m].
-  long long sync_steps_ = 1;   // The chain's steps end at multiples of this many world steps.
-  long long steps_ = 0;        // World steps taken.
-  int ahead_steps_ = 0;        // World steps the chain is ahead of the world.
+  double winch_length_ = 0.0;            // The length the winch has paid out [m].
+  std::array<long long, 2> sync_steps_;  // The chain's steps end at multiples of these.
+  long long steps_ = 0;                  // World steps taken.
+  int ahead_steps_ = 0;                  // World steps the chain is ahead of the world.
   std::vector<ChainContact> chain_contacts_;
   mutable std::vector<Eigen::Vector3d> joint_positions_;  // HangingJoints' scratch space.
   std::vector<ContactCache> caches_;                      // By element index from the UAV.
@@ -101,7 +102,7 @@ ExactTether::ExactTether(const TetherInit& init)
       contacts_(init.contacts),
       target_length_(init.deployed_length),
       winch_length_(init.deployed_length),
-      sync_steps_(std::max(1LL, init.sync_steps)) {
+      sync_steps_(init.sync_steps) {
   // The chain runs from the outlet (end A, where it pays out) to the UAV (end B).
   std::vector<Eigen::Vector3d> joints(init.p_W_joints.rbegin(), init.p_W_joints.rend());
   ExactChainParams params = ExactChainParamsFrom(model_->tether);
@@ -151,7 +152,10 @@ int ExactTether::ChainSpan(double dt) const {
   // As many world steps as the chain's stable step holds, ending at the next sync point.
   const double stable = chain_->StableStep();
   if (stable < 2.0 * dt) return 1;
-  const long long to_sync = sync_steps_ - steps_ % sync_steps_;
+  long long to_sync = std::numeric_limits<long long>::max();
+  for (const long long every : sync_steps_) {
+    if (every > 0) to_sync = std::min(to_sync, every - steps_ % every);
+  }
   const long long span = std::min(static_cast<long long>(std::floor(stable / dt + 1e-9)), to_sync);
   return static_cast<int>(std::max(1LL, span));
 }
