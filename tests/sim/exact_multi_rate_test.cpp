@@ -50,12 +50,12 @@ Flight Fly(const Eigen::Vector3d& target, double tether_max_step_s) {
   SimulationOptions options;
   options.uav_start = kStart;
   options.deployed_length = kLength;
-  Simulation run(model, mission, std::move(options));
+  const auto run = std::make_unique<Simulation>(model, mission, std::move(options));
   Flight flight;
-  while (run.Step() == SimStatus::kRunning) {
-    flight.samples.push_back({run.uav().p_WA, run.uav_row().tension});
+  while (run->Step() == SimStatus::kRunning) {
+    flight.samples.push_back({run->uav().p_WA, run->uav_row().tension});
   }
-  flight.summary = run.summary();
+  flight.summary = run->summary();
   return flight;
 }
 
