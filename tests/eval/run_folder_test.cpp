@@ -77,6 +77,9 @@ TEST(LoadRunFolder, ReadsEveryFile) {
   const RunFolder run = LoadRunFolder(MakeFolder("run_read"));
   ASSERT_EQ(run.recording.uav.size(), 3u);
   ASSERT_EQ(run.recording.ugv.size(), 3u);  // the cut row is dropped
+  // A summary from before tether_step_max: the tether stepped with the world.
+  ASSERT_TRUE(run.summary.has_value());
+  EXPECT_DOUBLE_EQ(run.summary->summary.tether_step_max_s, 0.001);
   EXPECT_DOUBLE_EQ(run.recording.uav[1].p_WA.z(), 2.5);
   EXPECT_DOUBLE_EQ(run.recording.ugv[2].tether_length, 2.0);
   ASSERT_EQ(run.recording.tether.size(), 1u);

@@ -25,6 +25,8 @@ TEST(SummaryFile, ReadsBackWhatItWrote) {
   file.summary.targets_reached = 2;
   file.summary.backend = TetherBackend::kExact;
   file.summary.steps = 12500;
+  file.summary.step_s = 0.001;
+  file.summary.tether_step_max_s = 0.02;
   file.winch_mode = WinchMode::kPtr;
   file.summary.tracking = TrackingMode::kTrajectory;
   file.build = {.version = "9.9", .build_type = "Debug", .revision = "abc"};
@@ -43,6 +45,7 @@ TEST(SummaryFile, ReadsBackWhatItWrote) {
   EXPECT_TRUE(std::isnan(back.summary.real_time_factor));
   EXPECT_EQ(back.summary.targets_reached, 2);
   EXPECT_EQ(back.summary.steps, 12500);
+  EXPECT_DOUBLE_EQ(back.summary.tether_step_max_s, 0.02);
   EXPECT_EQ(back.summary.backend, TetherBackend::kExact);
   EXPECT_EQ(back.winch_mode, WinchMode::kPtr);
   EXPECT_EQ(back.summary.tracking, TrackingMode::kTrajectory);

@@ -9,9 +9,6 @@
 
 namespace marsupial::sim {
 
-/// An identifier of a voxel cube (> 0; 0 is the ground) for ChainContact::feature.
-long long VoxelFeature(const ContactBox& box);
-
 /// Lists, for every element of `chain` from end B, the ground plane at the element's joint
 /// towards end B and the closest points of its axis and each voxel cube near it
 /// (`ContactGeometry::BoxesNear`; `caches` holds one region per element counted from end B and

@@ -30,7 +30,6 @@ constexpr double kMergeFraction = 0.2;
 // this many re-solves.
 constexpr double kContactVelocityTolerance = 1e-5;
 constexpr int kContactIterations = 30;
-constexpr long long kGroundFeature = 0;  // ChainContact::feature of the ground plane.
 // Over-relaxation of the contact iterations: the step on each impulse is this times the one
 // the mobility bound gives (which undershoots: a resting chain's contacts share its tension).
 constexpr double kContactRelaxation = 1.5;
@@ -567,12 +566,12 @@ void ExactChain::WarmStart(const std::vector<ChainContact>& contacts) {
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     const int e = contacts[c].element_from_b;
     while (k < last_contacts_.size() && last_contacts_[k].element_from_b < e) ++k;
-    if (contacts[c].feature != kGroundFeature) continue;
+    if (!contacts[c].ground) continue;
     double nearest = std::numeric_limits<double>::infinity();  // Along the axis [m].
     for (std::size_t j = k; j < last_contacts_.size() && last_contacts_[j].element_from_b == e;
          ++j) {
       const double along = std::abs(last_contacts_[j].s - contacts[c].s);
-      if (last_contacts_[j].feature == kGroundFeature && along < nearest) {
+      if (last_contacts_[j].ground && along < nearest) {
         nearest = along;
         contact_force_[c] = last_contact_force_[j];
       }
@@ -589,7 +588,6 @@ void ExactChain::PrepareContacts(double h) {
   // the chain's, so the iterations undershoot and converge) and the normal velocity aimed at.
   // The warm start's impulses go on the right-hand side before the factorisation.
   const int n = size();
-  element_impulse_.assign(n, Vector3d::Zero());
   contacts_per_element_.assign(n, 0);
   live_contacts_ = 0;
   for (const ChainContact& contact : contacts_) {
@@ -599,7 +597,10 @@ void ExactChain::PrepareContacts(double h) {
       ++live_contacts_;
     }
   }
-  if (live_contacts_ == 0) return;
+  if (live_contacts_ == 0) {
+    element_impulse_.assign(n, Vector3d::Zero());
+    return;
+  }
   contact_impulse_.resize(contacts_.size());
   contact_arm_.resize(contacts_.size());
   contact_mobility_.resize(contacts_.size());

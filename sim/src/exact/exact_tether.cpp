@@ -372,19 +372,6 @@ void SegmentBoxClosest(const Eigen::Vector3d& a,
   *on_box = on_segment->cwiseMax(lo).cwiseMin(hi);
 }
 
-long long VoxelFeature(const ContactBox& box) {
-  // The cube's integer coordinates in units of its size, packed 21 bits each (offset so they
-  // are positive), plus one to leave 0 for the ground.
-  constexpr long long kOffset = 1LL << 20;
-  constexpr long long kMask = (1LL << 21) - 1;
-  long long key = 0;
-  for (int k = 0; k < 3; ++k) {
-    const long long i = std::llround(box.centre[k] / box.size - 0.5) + kOffset;
-    key = (key << 21) | (i & kMask);
-  }
-  return key + 1;
-}
-
 void FindChainContacts(const ExactChain& chain,
                        const ContactGeometry& geometry,
                        double radius,
@@ -427,7 +414,7 @@ void FindChainContacts(const ExactChain& chain,
         gap = -(0.5 * box.size - std::abs(rel[axis])) - radius;
       }
       if (gap < margin) {
-        contacts->push_back({from_b, (p - c).dot(u), normal, gap, VoxelFeature(box)});
+        contacts->push_back({from_b, (p - c).dot(u), normal, gap, false});
       }
     }
   }

@@ -73,9 +73,9 @@ struct ChainContact {
   double s = 0.0;          ///< Point on the element's axis from its centre [m], in [-l/2, l/2].
   Eigen::Vector3d n_W = Eigen::Vector3d::UnitZ();  ///< Unit normal out of the obstacle.
   double distance = 0.0;  ///< Gap between the capsule surface and the obstacle [m], < 0 inside.
-  /// What is touched (0 the ground, else one voxel cube): a contact warm-starts from the last
-  /// Step's contact of the same element with the same feature.
-  long long feature = 0;
+  /// On the ground plane, not a voxel cube: a ground contact starts from the last Step's ground
+  /// contact of the same element.
+  bool ground = true;
 };
 
 enum class ChainStepStatus {
