@@ -11,6 +11,7 @@ marsupial_module(maps
     src/octree_file.cpp
     src/ugv_body.cpp
     src/voxel_index.cpp
+    src/without_ground.cpp
     src/world.cpp
   PUBLIC_DEPS Eigen3::Eigen marsupial::mission
   PRIVATE_DEPS octomap fcl)

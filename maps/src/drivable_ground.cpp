@@ -26,9 +26,7 @@ struct VoxelKey {
 std::vector<VoxelKey> OccupiedKeysByColumn(const OccupancyMap& map) {
   const octomap::OcTree& tree = *map.impl().tree;
   std::vector<VoxelKey> keys;
-  detail::KeyBox all;
-  all.min = {0, 0, 0};
-  all.max = {2 * detail::kKeyOffset - 1, 2 * detail::kKeyOffset - 1, 2 * detail::kKeyOffset - 1};
+  const detail::KeyBox all = detail::AllKeys();
   detail::ForEachLeafMeeting(
       tree, all, [&](const octomap::OcTreeNode* node, const std::array<int, 3>& lower, int size) {
         if (!tree.isNodeOccupied(node)) return;
@@ -304,56 +302,6 @@ std::vector<Eigen::Vector3d> Ground::SurfaceVoxelCentres() const {
                          c.height - 0.5 * resolution_);
   }
   return centres;
-}
-
-OccupancyMap WithoutGround(const OccupancyMap& map,
-                           const Ground& ground,
-                           double noise_height,
-                           double noise_radius) {
-  OccupancyMap obstacles = map.Clone();
-  const double res = map.resolution();
-  for (const Eigen::Vector3d& centre : ground.SurfaceVoxelCentres()) {
-    // The surface voxel and the occupied run below it.
-    Eigen::Vector3d p = centre;
-    for (int depth = 0; depth < (1 << 15) && obstacles.Query(p) == OccupancyMap::Cell::kOccupied;
-         ++depth) {
-      obstacles.SetFree(p);
-      p.z() -= res;
-    }
-  }
-  // Ground noise: occupied voxels within the band about a surface cell within `noise_radius`.
-  const int reach = static_cast<int>(std::floor(noise_radius / res + 1e-9));
-  std::vector<Eigen::Vector3d> noise;
-  if (noise_height > 0.0 && !ground.empty()) {
-    const Box& b = ground.bounds();
-    const Box band{Eigen::Vector3d(b.min.x(), b.min.y(), b.min.z() - noise_height),
-                   Eigen::Vector3d(b.max.x(), b.max.y(), b.max.z() + noise_height)};
-    obstacles.ForEachOccupiedVoxel(band, [&](const Eigen::Vector3d& c, double size) {
-      const double bottom = c.z() - 0.5 * size;
-      const double top = c.z() + 0.5 * size;
-      for (int dy = -reach; dy <= reach; ++dy) {
-        for (int dx = -reach; dx <= reach; ++dx) {
-          const std::optional<double> h = ground.HeightAt(c.x() + dx * res, c.y() + dy * res);
-          if (h && bottom >= *h - noise_height - 1e-9 && top <= *h + noise_height + 1e-9) {
-            // Noise only when the run of occupied voxels it belongs to also ends in the band
-            // (not the foot of a pillar or a wall).
-            Eigen::Vector3d above = c + Eigen::Vector3d(0.0, 0.0, res);
-            double run_top = top;
-            while (run_top <= *h + noise_height + 1e-9 &&
-                   obstacles.Query(above) == OccupancyMap::Cell::kOccupied) {
-              run_top += res;
-              above.z() += res;
-            }
-            if (run_top <= *h + noise_height + 1e-9) noise.push_back(c);
-            return;
-          }
-        }
-      }
-    });
-  }
-  for (const Eigen::Vector3d& c : noise) obstacles.SetFree(c);
-  obstacles.Prune();
-  return obstacles;
 }
 
 }  // namespace marsupial::maps

@@ -111,9 +111,7 @@ MapInfo OccupancyMap::Info() const {
   MapInfo info;
   info.resolution = tree.getResolution();
   const double res = info.resolution;
-  detail::KeyBox all;
-  all.min = {0, 0, 0};
-  all.max = {2 * detail::kKeyOffset - 1, 2 * detail::kKeyOffset - 1, 2 * detail::kKeyOffset - 1};
+  const detail::KeyBox all = detail::AllKeys();
   detail::ForEachLeafMeeting(
       tree, all, [&](const octomap::OcTreeNode* node, const std::array<int, 3>& lower, int size) {
         const Eigen::Vector3d lo((lower[0] - detail::kKeyOffset) * res,
@@ -174,9 +172,7 @@ void OccupancyMap::ForEachOccupiedLeaf(
     const std::function<void(const Eigen::Vector3d&, double)>& visit) const {
   const octomap::OcTree& tree = *impl_->tree;
   const double res = tree.getResolution();
-  detail::KeyBox all;
-  all.min = {0, 0, 0};
-  all.max = {2 * detail::kKeyOffset - 1, 2 * detail::kKeyOffset - 1, 2 * detail::kKeyOffset - 1};
+  const detail::KeyBox all = detail::AllKeys();
   detail::ForEachLeafMeeting(
       tree, all, [&](const octomap::OcTreeNode* node, const std::array<int, 3>& lower, int size) {
         if (!tree.isNodeOccupied(node)) return;

@@ -31,6 +31,14 @@ struct KeyBox {
   bool IsEmpty() const { return min[0] > max[0] || min[1] > max[1] || min[2] > max[2]; }
 };
 
+/// Every key of the tree.
+inline KeyBox AllKeys() {
+  KeyBox keys;
+  keys.min = {0, 0, 0};
+  keys.max = {2 * kKeyOffset - 1, 2 * kKeyOffset - 1, 2 * kKeyOffset - 1};
+  return keys;
+}
+
 /// The key of the finest voxel holding coordinate `x` [m] (not clamped).
 inline int CoordToKey(double x, double resolution) {
   return static_cast<int>(std::floor(x / resolution)) + kKeyOffset;

@@ -4,6 +4,7 @@ marsupial_test(maps_octree_file_test SOURCES octree_file_test.cpp DEPS marsupial
 marsupial_test(maps_occupancy_map_test SOURCES occupancy_map_test.cpp DEPS marsupial::maps)
 marsupial_test(maps_distance_field_test SOURCES distance_field_test.cpp DEPS marsupial::maps)
 marsupial_test(maps_drivable_ground_test SOURCES drivable_ground_test.cpp DEPS marsupial::maps)
+marsupial_test(maps_without_ground_test SOURCES without_ground_test.cpp DEPS marsupial::maps)
 marsupial_test(maps_clearance_test SOURCES clearance_test.cpp DEPS marsupial::maps)
 marsupial_test(maps_world_test SOURCES world_test.cpp DEPS marsupial::maps)
 marsupial_test(maps_builtin_worlds_test SOURCES builtin_worlds_test.cpp DEPS marsupial::maps)

@@ -1,4 +1,4 @@
-// Tests of Ground: derived and traversability surfaces, levels, sampling, and removing the ground.
+// Tests of Ground: derived and traversability surfaces, levels and sampling.
 #include "marsupial/maps/drivable_ground.hpp"
 
 #include <random>
@@ -12,22 +12,8 @@
 namespace marsupial::maps {
 namespace {
 
-// A 2 x 2 m floor (two voxels thick, top at z = 0), a 1 m pillar and a table 0.3 m high.
-OccupancyMap FloorWithPillarAndTable() {
-  std::vector<Eigen::Vector3d> occupied;
-  for (double x = -0.95; x < 1.0; x += 0.1) {
-    for (double y = -0.95; y < 1.0; y += 0.1) {
-      occupied.emplace_back(x, y, -0.05);
-      occupied.emplace_back(x, y, -0.15);
-    }
-  }
-  for (double z = 0.05; z < 1.0; z += 0.1) occupied.emplace_back(0.55, 0.55, z);  // pillar
-  occupied.emplace_back(-0.55, -0.55, 0.25);                                      // table top
-  return OccupancyMap::FromVoxels(0.1, occupied);
-}
-
 TEST(Ground, DerivedGroundIsTheFloorNotThePillarTop) {
-  const OccupancyMap map = FloorWithPillarAndTable();
+  const OccupancyMap map = test::FloorWithPillarAndTable();
   const Ground ground = Ground::Derive(map, {.ugv_height = 0.4, .max_step = 0.1});
   EXPECT_EQ(ground.source(), GroundSource::kDerived);
   ASSERT_TRUE(ground.HeightAt(0.0, 0.0).has_value());
@@ -41,7 +27,7 @@ TEST(Ground, DerivedGroundIsTheFloorNotThePillarTop) {
 }
 
 TEST(Ground, LowHeadroomAllowsUnderTheTable) {
-  const Ground ground = Ground::Derive(FloorWithPillarAndTable(), {.ugv_height = 0.15});
+  const Ground ground = Ground::Derive(test::FloorWithPillarAndTable(), {.ugv_height = 0.15});
   EXPECT_NEAR(*ground.HeightAt(-0.55, -0.55), 0.0, 1e-6);
 }
 
@@ -65,40 +51,13 @@ TEST(Ground, TraversabilityMapKeepsEveryLevel) {
 }
 
 TEST(Ground, SamplesLieOnTheSurface) {
-  const Ground ground = Ground::Derive(FloorWithPillarAndTable(), {.ugv_height = 0.4});
+  const Ground ground = Ground::Derive(test::FloorWithPillarAndTable(), {.ugv_height = 0.4});
   std::mt19937_64 rng(42);
   for (int i = 0; i < 1000; ++i) {
     const Eigen::Vector3d p = ground.SampleDrivable(rng);
     ASSERT_TRUE(ground.IsDrivable(p.x(), p.y())) << p.transpose();
     EXPECT_NEAR(*ground.HeightAt(p.x(), p.y()), p.z(), 1e-9);
   }
-}
-
-TEST(Ground, WithoutGroundRemovesTheFloorAndKeepsThePillar) {
-  const OccupancyMap map = FloorWithPillarAndTable();
-  const Ground ground = Ground::Derive(map, {.ugv_height = 0.4});
-  const OccupancyMap obstacles = WithoutGround(map, ground);
-  EXPECT_FALSE(obstacles.IsOccupied({0.05, 0.05, -0.05}));
-  EXPECT_FALSE(obstacles.IsOccupied({0.05, 0.05, -0.15}));
-  EXPECT_TRUE(obstacles.IsOccupied({0.55, 0.55, 0.55}));
-  EXPECT_TRUE(obstacles.IsOccupied({-0.55, -0.55, 0.25}));
-}
-
-TEST(Ground, WithoutGroundRemovesGroundNoiseBesideTheSurface) {
-  std::vector<Eigen::Vector3d> occupied;
-  for (double x = -0.95; x < 1.0; x += 0.1) {
-    for (double y = -0.95; y < 1.0; y += 0.1) occupied.emplace_back(x, y, -0.05);
-  }
-  // A column whose floor voxel lies under a low ledge: not ground, yet its floor is noise.
-  occupied.emplace_back(0.05, 0.05, 0.25);
-  const OccupancyMap map = OccupancyMap::FromVoxels(0.1, occupied);
-  const Ground ground = Ground::Derive(map, {.ugv_height = 0.4});
-  ASSERT_FALSE(ground.IsDrivable(0.05, 0.05));
-  const OccupancyMap obstacles = WithoutGround(map, ground);
-  EXPECT_FALSE(obstacles.IsOccupied({0.05, 0.05, -0.05}));
-  EXPECT_TRUE(obstacles.IsOccupied({0.05, 0.05, 0.25}));
-  const OccupancyMap kept_noise = WithoutGround(map, ground, 0.0);
-  EXPECT_TRUE(kept_noise.IsOccupied({0.05, 0.05, -0.05}));
 }
 
 // Two voxels at opposite corners of a wide octree span about 6e4 x 6e4 columns: the ground must

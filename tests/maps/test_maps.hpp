@@ -49,4 +49,18 @@ inline double BruteDistance(const Eigen::Vector3d& p,
   return best;
 }
 
+/// A 2 x 2 m floor (two voxels thick, top at z = 0), a 1 m pillar and a table 0.3 m high.
+inline OccupancyMap FloorWithPillarAndTable() {
+  std::vector<Eigen::Vector3d> occupied;
+  for (double x = -0.95; x < 1.0; x += 0.1) {
+    for (double y = -0.95; y < 1.0; y += 0.1) {
+      occupied.emplace_back(x, y, -0.05);
+      occupied.emplace_back(x, y, -0.15);
+    }
+  }
+  for (double z = 0.05; z < 1.0; z += 0.1) occupied.emplace_back(0.55, 0.55, z);  // pillar
+  occupied.emplace_back(-0.55, -0.55, 0.25);                                      // table top
+  return OccupancyMap::FromVoxels(0.1, occupied);
+}
+
 }  // namespace marsupial::maps::test

@@ -93,8 +93,9 @@ class Ground {
 /// down is removed, and so is ground noise: every occupied voxel whose vertical run lies within
 /// `noise_height` [m] above or below the top face of a surface cell within `noise_radius` [m] of
 /// its column (isolated returns of a scanned floor, lower than a UGV's ground gap; the feet of
-/// taller things stay). Used when no
-/// `<map>_obstacles.bt` is given.
+/// taller things stay). Used when no `<map>_obstacles.bt` is given. With unknown space as free
+/// the result holds the remaining occupied voxels alone; else it is the map with those removed
+/// made free.
 OccupancyMap WithoutGround(const OccupancyMap& map,
                            const Ground& ground,
                            double noise_height = 0.1,

@@ -26,8 +26,10 @@ struct WorldOptions {
 /// shared read-only. Clearances of the UAV, the tether and the UGV body are measured against
 /// `obstacles` (the map without the ground), never against the ground the UGV drives on.
 struct World {
-  OccupancyMap map;            ///< The full map (ground included).
-  OccupancyMap obstacles;      ///< The map without the ground.
+  OccupancyMap map;  ///< The full map (ground included).
+  /// The map without the ground; derived with unknown space as free, it holds the occupied
+  /// voxels alone (its free space reads as unknown).
+  OccupancyMap obstacles;
   DistanceField field;         ///< Distances to `obstacles` over `workspace`.
   Ground ground;               ///< Where the UGV may drive.
   Box workspace;               ///< Where the robots may go [m].
