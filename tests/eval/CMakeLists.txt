@@ -3,6 +3,7 @@ find_package(nlohmann_json REQUIRED)
 marsupial_test(eval_report_test SOURCES report_test.cpp DEPS marsupial::eval LABEL unit)
 marsupial_test(eval_statistics_test SOURCES statistics_test.cpp DEPS marsupial::eval LABEL unit)
 marsupial_test(eval_metrics_test SOURCES metrics_test.cpp DEPS marsupial::eval LABEL unit)
+marsupial_test(eval_csv_recorder_test SOURCES csv_recorder_test.cpp DEPS marsupial::eval LABEL unit)
 marsupial_test(eval_run_folder_test SOURCES run_folder_test.cpp DEPS marsupial::eval LABEL unit)
 marsupial_test(eval_summary_file_test SOURCES summary_file_test.cpp DEPS marsupial::eval nlohmann_json::nlohmann_json
                LABEL unit)
