@@ -4,25 +4,56 @@
 #include <array>
 #include <charconv>
 #include <iterator>
+#include <string_view>
 #include <system_error>
 
-#include <fmt/compile.h>
 #include <fmt/format.h>
 
 namespace marsupial::eval {
 namespace {
 
-// Appends `value` with `precision` decimals, as printf's %.*f writes it.
-void AppendFixed(std::string& out, double value, int precision) {
-  std::array<char, 64> buffer{};
-  const auto [end, error] = std::to_chars(
-      buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::fixed, precision);
-  if (error == std::errc()) {
-    out.append(buffer.data(), end);
-  } else {
-    fmt::format_to(std::back_inserter(out), "{:.{}f}", value, precision);
+// CSV text built field by field: numbers as printf's %d and %.*f write them.
+class CsvRows {
+ public:
+  CsvRows& Fixed(double value, int precision) {
+    Separate();
+    std::array<char, 64> buffer{};
+    const auto [end, error] = std::to_chars(
+        buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::fixed, precision);
+    if (error == std::errc()) {
+      text_.append(buffer.data(), end);
+    } else {
+      fmt::format_to(std::back_inserter(text_), "{:.{}f}", value, precision);
+    }
+    return *this;
   }
-}
+  CsvRows& Integer(long long value) {
+    Separate();
+    std::array<char, 24> buffer{};
+    const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+    text_.append(buffer.data(), end);
+    return *this;
+  }
+  CsvRows& Text(std::string_view value) {
+    Separate();
+    text_ += value;
+    return *this;
+  }
+  CsvRows& EndRow() {
+    text_ += '\n';
+    row_begins_ = true;
+    return *this;
+  }
+  const std::string& text() const { return text_; }
+
+ private:
+  void Separate() {
+    if (!row_begins_) text_ += ',';
+    row_begins_ = false;
+  }
+  std::string text_;
+  bool row_begins_ = true;
+};
 
 }  // namespace
 
@@ -58,58 +89,25 @@ void CsvRecorder::Write(std::ostream& out, const std::string& row) {
 }
 
 void CsvRecorder::Uav(const sim::UavRow& r) {
-  Write(*uav_,
-        fmt::format(
-            FMT_COMPILE("{:.3f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.5f},{:.5f},{:.5f},"
-                        "{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{},{:.4f},{:.4f},{}\n"),
-            r.t,
-            r.p_WA.x(),
-            r.p_WA.y(),
-            r.p_WA.z(),
-            r.v_WA.x(),
-            r.v_WA.y(),
-            r.v_WA.z(),
-            r.a_WA.x(),
-            r.a_WA.y(),
-            r.a_WA.z(),
-            r.q_WA.w(),
-            r.q_WA.x(),
-            r.q_WA.y(),
-            r.q_WA.z(),
-            r.target.x(),
-            r.target.y(),
-            r.target.z(),
-            r.waypoint,
-            r.thrust,
-            r.tension,
-            r.airborne ? 1 : 0));
+  CsvRows row;
+  row.Fixed(r.t, 3);
+  for (int a = 0; a < 3; ++a) row.Fixed(r.p_WA[a], 6);
+  for (int a = 0; a < 3; ++a) row.Fixed(r.v_WA[a], 6);
+  for (int a = 0; a < 3; ++a) row.Fixed(r.a_WA[a], 5);
+  row.Fixed(r.q_WA.w(), 6).Fixed(r.q_WA.x(), 6).Fixed(r.q_WA.y(), 6).Fixed(r.q_WA.z(), 6);
+  for (int a = 0; a < 3; ++a) row.Fixed(r.target[a], 6);
+  row.Integer(r.waypoint).Fixed(r.thrust, 4).Fixed(r.tension, 4).Integer(r.airborne ? 1 : 0);
+  Write(*uav_, row.EndRow().text());
 }
 
 void CsvRecorder::Ugv(const sim::UgvRow& r) {
-  Write(*ugv_,
-        fmt::format(
-            FMT_COMPILE(
-                "{:.3f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},"
-                "{},{:.6f},{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{}\n"),
-            r.t,
-            r.p_WG.x(),
-            r.p_WG.y(),
-            r.p_WG.z(),
-            r.yaw,
-            r.v_WG.x(),
-            r.v_WG.y(),
-            r.yaw_rate,
-            r.target.x(),
-            r.target.y(),
-            r.target_yaw,
-            r.waypoint,
-            r.tether_length,
-            r.tether_rate,
-            r.drum_angle,
-            r.target_length,
-            r.tension_uav,
-            r.tension_drum,
-            r.tether_contacts));
+  CsvRows row;
+  row.Fixed(r.t, 3).Fixed(r.p_WG.x(), 6).Fixed(r.p_WG.y(), 6).Fixed(r.p_WG.z(), 6);
+  row.Fixed(r.yaw, 6).Fixed(r.v_WG.x(), 6).Fixed(r.v_WG.y(), 6).Fixed(r.yaw_rate, 6);
+  row.Fixed(r.target.x(), 6).Fixed(r.target.y(), 6).Fixed(r.target_yaw, 6).Integer(r.waypoint);
+  row.Fixed(r.tether_length, 6).Fixed(r.tether_rate, 6).Fixed(r.drum_angle, 6);
+  row.Fixed(r.target_length, 6).Fixed(r.tension_uav, 4).Fixed(r.tension_drum, 4);
+  Write(*ugv_, row.Integer(r.tether_contacts).EndRow().text());
 }
 
 void CsvRecorder::Event(const sim::EventRow& r) {
@@ -117,31 +115,20 @@ void CsvRecorder::Event(const sim::EventRow& r) {
   for (char& c : detail) {
     if (c == ',' || c == '\n' || c == '\r') c = ' ';
   }
-  Write(
-      *events_,
-      fmt::format("{:.3f},{},{},{:.6f},{}\n", r.t, EnumName(r.event), r.waypoint, r.value, detail));
+  CsvRows row;
+  row.Fixed(r.t, 3).Text(EnumName(r.event)).Integer(r.waypoint).Fixed(r.value, 6).Text(detail);
+  Write(*events_, row.EndRow().text());
 }
 
 void CsvRecorder::Tether(double t, const std::vector<sim::TetherJointRow>& joints) {
-  std::string rows;
-  std::string time;
-  AppendFixed(time, t, 3);
+  CsvRows rows;
   for (std::size_t k = 0; k < joints.size(); ++k) {
     const sim::TetherJointRow& j = joints[k];
-    rows += time;
-    fmt::format_to(std::back_inserter(rows), FMT_COMPILE(",{},"), k);
-    AppendFixed(rows, j.p_W.x(), 6);
-    rows += ',';
-    AppendFixed(rows, j.p_W.y(), 6);
-    rows += ',';
-    AppendFixed(rows, j.p_W.z(), 6);
-    rows += ',';
-    AppendFixed(rows, j.tension, 4);
-    rows += j.on_drum ? ",1," : ",0,";
-    AppendFixed(rows, j.rest_length, 6);
-    rows += '\n';
+    rows.Fixed(t, 3).Integer(static_cast<long long>(k));
+    rows.Fixed(j.p_W.x(), 6).Fixed(j.p_W.y(), 6).Fixed(j.p_W.z(), 6).Fixed(j.tension, 4);
+    rows.Integer(j.on_drum ? 1 : 0).Fixed(j.rest_length, 6).EndRow();
   }
-  Write(*tether_, rows);
+  Write(*tether_, rows.text());
 }
 
 void CsvRecorder::Flush() {
