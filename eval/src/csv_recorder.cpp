@@ -21,7 +21,7 @@ class CsvRows {
     const auto [end, error] = std::to_chars(
         buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::fixed, precision);
     if (error == std::errc()) {
-      text_.append(buffer.data(), end);
+      text_.append(buffer.data(), static_cast<std::size_t>(end - buffer.data()));
     } else {
       fmt::format_to(std::back_inserter(text_), "{:.{}f}", value, precision);
     }
@@ -31,7 +31,7 @@ class CsvRows {
     Separate();
     std::array<char, 24> buffer{};
     const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    text_.append(buffer.data(), end);
+    text_.append(buffer.data(), static_cast<std::size_t>(end - buffer.data()));
     return *this;
   }
   CsvRows& Text(std::string_view value) {
@@ -121,10 +121,12 @@ void CsvRecorder::Event(const sim::EventRow& r) {
 }
 
 void CsvRecorder::Tether(double t, const std::vector<sim::TetherJointRow>& joints) {
+  CsvRows time;
+  time.Fixed(t, 3);
   CsvRows rows;
   for (std::size_t k = 0; k < joints.size(); ++k) {
     const sim::TetherJointRow& j = joints[k];
-    rows.Fixed(t, 3).Integer(static_cast<long long>(k));
+    rows.Text(time.text()).Integer(static_cast<long long>(k));
     rows.Fixed(j.p_W.x(), 6).Fixed(j.p_W.y(), 6).Fixed(j.p_W.z(), 6).Fixed(j.tension, 4);
     rows.Integer(j.on_drum ? 1 : 0).Fixed(j.rest_length, 6).EndRow();
   }
