@@ -7,7 +7,8 @@
 // distance, the tether in its static catenary. Scene "lying": flat ground, contacts on, the
 // tether in static equilibrium: a catenary from the UAV 5 m up down to the ground, the rest
 // straight along the ground towards the UGV and a catenary of the same horizontal tension up to
-// the outlet (the UAV as far out as the tether's length puts it: 100 m at N = 700).
+// the outlet (the UAV as far out as the tether's length puts it: 100 m at N = 700). Scene "lying
+// on voxels": the same on a map's floor of 0.05 m voxels, whose contacts are voxel contacts.
 //
 // Every run simulates kSimTime. Each backend runs once at sim.step (1 ms, the default) and once
 // at its best setting: the largest step of kSteps at which the scene's bounds hold (the UAV
@@ -18,10 +19,13 @@
 // b_deepest_mm, b_stretch and b_substeps (the most tether sub-steps in one step) at 1 ms; the
 // same with b_best_ and b_best_step_ms at the best setting; ratio (exact / ode real-time factor
 // at 1 ms) and best_ratio. MultiRate*: the exact backend at its defaults against lock-step.
+// Contacts: the exact backend at its defaults, hanging, lying and lying on voxels, with each lying
+// scene's cost per step against hanging (plane_cost, voxels_cost).
 #include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -31,6 +35,7 @@
 
 #include "marsupial/catenary/solver.hpp"
 #include "marsupial/eval/csv_recorder.hpp"
+#include "marsupial/maps/world.hpp"
 #include "marsupial/mission/input_error.hpp"
 #include "marsupial/sim/model.hpp"
 #include "marsupial/sim/recorder.hpp"
@@ -213,8 +218,9 @@ LyingStart Lying(int n, const Vector3d& p_WO, double radius) {
 }
 
 // kAccelerating: the hanging scene's start, the UAV sent kAccelerationRun along +x at its speed
-// limit (it accelerates at robot.uav.max_accel).
-enum class Scene { kHanging, kLying, kAccelerating };
+// limit (it accelerates at robot.uav.max_accel). kLyingOnVoxels: the lying scene on a map's
+// floor of 0.05 m voxels (MakeFlatWorld) instead of the ground plane.
+enum class Scene { kHanging, kLying, kLyingOnVoxels, kAccelerating };
 
 // The UAV's tether force against the static catenary's tension at the UAV, largest relative
 // error over the rows after kSettle.
@@ -256,15 +262,26 @@ SceneResult RunScene(Scene scene,
   sim.waypoint_timeout_s = 1e9;
   sim.max_sim_time_s = sim_time_s;
   sim.tether_max_step_s = tether_max_step_s;
-  marsupial::sim::Model model = marsupial::sim::MakeModel(robot, tether, sim);
   const Vector3d p_WO = robot.winch.p_GO;
+  const bool lying = scene == Scene::kLying || scene == Scene::kLyingOnVoxels;
+  LyingStart start;
+  if (lying) start = Lying(n, p_WO, tether.radius);
+  std::optional<marsupial::maps::World> world;
+  if (scene == Scene::kLyingOnVoxels) {
+    const marsupial::Box box =
+        marsupial::Box::Empty().Including(p_WO).Including(start.p_WA).Inflated(1.0);
+    marsupial::maps::WorldOptions coarse;  // The field is never read here.
+    coarse.field.resolution = 0.5;
+    world = marsupial::maps::MakeFlatWorld(box, 0.05, coarse);
+  }
+  marsupial::sim::Model model =
+      marsupial::sim::MakeModel(robot, tether, sim, world ? &*world : nullptr);
   marsupial::sim::SimulationOptions options;
   Vector3d p_WA;
-  if (scene != Scene::kLying) {
+  if (!lying) {
     model.ground_plane = false;
     p_WA = p_WO + length / 1.2 * Vector3d(std::sqrt(0.5), 0.0, std::sqrt(0.5));
   } else {
-    LyingStart start = Lying(n, p_WO, tether.radius);
     p_WA = start.p_WA;
     options.initial_joints = std::move(start.joints);
   }
@@ -330,7 +347,7 @@ void SetCounters(benchmark::State& state,
   state.counters[prefix + "rtf"] = r.rtf;
   state.counters[prefix + "rtf_run"] = r.rtf_run;
   state.counters[prefix + "hold_mm"] = 1e3 * r.hold;
-  if (scene == Scene::kLying)
+  if (scene == Scene::kLying || scene == Scene::kLyingOnVoxels)
     state.counters[prefix + "deepest_mm"] = -1e3 * std::min(0.0, r.deepest);
   state.counters[prefix + "stretch"] = r.stretch;
   state.counters[prefix + "substeps"] = r.substeps;
@@ -391,6 +408,27 @@ void MultiRate(benchmark::State& state, Scene scene) {
   state.counters["speedup"] = lock.rtf > 0.0 ? multi.rtf / lock.rtf : 0.0;
 }
 
+// The exact backend at its defaults on the hanging scene and on the lying one, on the ground
+// plane and on voxels: real-time factors and each lying run's cost per step against hanging.
+void Contacts(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const double step = marsupial::SimConfig{}.step_s;
+  SceneResult hanging, plane, voxels;
+  for (auto _ : state) {
+    hanging = RunScene(Scene::kHanging, n, TetherBackend::kExact, step, kSimTime);
+    plane = RunScene(Scene::kLying, n, TetherBackend::kExact, step, kSimTime);
+    voxels = RunScene(Scene::kLyingOnVoxels, n, TetherBackend::kExact, step, kSimTime);
+  }
+  for (const SceneResult* r : {&hanging, &plane, &voxels}) {
+    if (!r->error.empty()) state.SkipWithError(r->error.c_str());
+  }
+  SetCounters(state, Scene::kHanging, "hanging_", hanging);
+  SetCounters(state, Scene::kLying, "plane_", plane);
+  SetCounters(state, Scene::kLyingOnVoxels, "voxels_", voxels);
+  state.counters["plane_cost"] = plane.rtf > 0.0 ? hanging.rtf / plane.rtf : 0.0;
+  state.counters["voxels_cost"] = voxels.rtf > 0.0 ? hanging.rtf / voxels.rtf : 0.0;
+}
+
 void Hanging(benchmark::State& state) { BothBackends(state, Scene::kHanging); }
 void MultiRateHanging(benchmark::State& state) { MultiRate(state, Scene::kHanging); }
 void MultiRateLying(benchmark::State& state) { MultiRate(state, Scene::kLying); }
@@ -399,6 +437,7 @@ void Lying(benchmark::State& state) { BothBackends(state, Scene::kLying); }
 
 BENCHMARK(Hanging)->Arg(100)->Arg(300)->Arg(700)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(Lying)->Arg(100)->Arg(300)->Arg(700)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(Contacts)->Arg(100)->Arg(700)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(MultiRateHanging)->Arg(700)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(MultiRateLying)->Arg(700)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(MultiRateAccelerating)->Arg(100)->Arg(700)->Iterations(1)->Unit(benchmark::kSecond);
