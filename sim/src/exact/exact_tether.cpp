@@ -372,6 +372,49 @@ void SegmentBoxClosest(const Eigen::Vector3d& a,
   *on_box = on_segment->cwiseMax(lo).cwiseMin(hi);
 }
 
+namespace {
+
+// One element's voxel contacts, contacts[begin, end): those of its end joint (the ground
+// plane's point) in [begin, segment), the segment's nearest points after. Keeps, per direction
+// (normals within 10 degrees), the joint's nearest cube, and the segment's nearest point when it
+// lies deeper by more than kEdge (an edge or a corner under the element): the cubes of a flat
+// face would otherwise hold the element at several points, a redundant set the contact
+// iterations only slowly share the load over.
+void KeepSupportContacts(std::size_t begin,
+                         std::size_t segment,
+                         std::vector<char>* kept,
+                         std::vector<ChainContact>* contacts) {
+  constexpr double kSameNormal = 0.985;  // cos 10 degrees.
+  constexpr double kEdge = 1e-3;         // [m].
+  std::vector<ChainContact>& all = *contacts;
+  auto same = [&](std::size_t c, std::size_t d) {
+    return all[c].n_W.dot(all[d].n_W) >= kSameNormal;
+  };
+  // Nearer, ties to the first: order-independent, whatever the cubes' order.
+  auto nearer = [&](std::size_t d, std::size_t c) {
+    return all[d].distance < all[c].distance || (all[d].distance == all[c].distance && d < c);
+  };
+  kept->assign(all.size() - begin, 1);
+  for (std::size_t c = begin; c < all.size(); ++c) {
+    const bool at_joint = c < segment;
+    for (std::size_t d = begin; d < all.size() && (*kept)[c - begin]; ++d) {
+      if (d == c || !same(c, d)) continue;
+      if ((d < segment) == at_joint) {
+        if (nearer(d, c)) (*kept)[c - begin] = 0;
+      } else if (!at_joint && all[d].distance <= all[c].distance + kEdge) {
+        (*kept)[c - begin] = 0;  // A joint holds this face: not an edge under the element.
+      }
+    }
+  }
+  std::size_t out = begin;
+  for (std::size_t c = begin; c < all.size(); ++c) {
+    if ((*kept)[c - begin]) all[out++] = all[c];
+  }
+  all.resize(out);
+}
+
+}  // namespace
+
 void FindChainContacts(const ExactChain& chain,
                        const ContactGeometry& geometry,
                        double radius,
@@ -382,6 +425,7 @@ void FindChainContacts(const ExactChain& chain,
   contacts->clear();
   const int n = chain.size();
   caches->resize(n);
+  std::vector<char> kept;
   for (int from_b = 0; from_b < n; ++from_b) {
     const int i = n - 1 - from_b;
     const Eigen::Vector3d& c = chain.center(i);
@@ -395,7 +439,19 @@ void FindChainContacts(const ExactChain& chain,
       if (gap < margin) contacts->push_back({from_b, half, Eigen::Vector3d::UnitZ(), gap});
     }
     if (!geometry.has_map()) continue;
+    const std::size_t voxels_begin = contacts->size();
     geometry.BoxesNear(a, b, radius, margin, &(*caches)[from_b], boxes);
+    for (const ContactBox& box : *boxes) {
+      // The element's end joint, as on the ground plane.
+      const Eigen::Vector3d lo = box.centre.array() - 0.5 * box.size;
+      const Eigen::Vector3d hi = box.centre.array() + 0.5 * box.size;
+      const Eigen::Vector3d out = b - b.cwiseMax(lo).cwiseMin(hi);
+      const double gap = out.norm() - radius;
+      if (out.norm() > 1e-12 && gap < margin) {
+        contacts->push_back({from_b, half, out.normalized(), gap, false});
+      }
+    }
+    const std::size_t segment_begin = contacts->size();
     for (const ContactBox& box : *boxes) {
       Eigen::Vector3d p;
       Eigen::Vector3d q;
@@ -417,6 +473,7 @@ void FindChainContacts(const ExactChain& chain,
         contacts->push_back({from_b, (p - c).dot(u), normal, gap, false});
       }
     }
+    KeepSupportContacts(voxels_begin, segment_begin, &kept, contacts);
   }
 }
 
