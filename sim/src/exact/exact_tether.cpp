@@ -442,10 +442,12 @@ void FindChainContacts(const ExactChain& chain,
     const std::size_t voxels_begin = contacts->size();
     geometry.BoxesNear(a, b, radius, margin, &(*caches)[from_b], boxes);
     for (const ContactBox& box : *boxes) {
-      // The element's end joint, as on the ground plane.
-      const Eigen::Vector3d lo = box.centre.array() - 0.5 * box.size;
-      const Eigen::Vector3d hi = box.centre.array() + 0.5 * box.size;
-      const Eigen::Vector3d out = b - b.cwiseMax(lo).cwiseMin(hi);
+      // The element's end joint, as on the ground plane (a joint inside the cube is left to
+      // the segment's contact below).
+      Eigen::Vector3d joint;
+      Eigen::Vector3d on_box;
+      SegmentBoxClosest(b, b, box, &joint, &on_box);
+      const Eigen::Vector3d out = joint - on_box;
       const double gap = out.norm() - radius;
       if (out.norm() > 1e-12 && gap < margin) {
         contacts->push_back({from_b, half, out.normalized(), gap, false});
