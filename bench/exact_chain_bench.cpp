@@ -2,7 +2,7 @@
 // a UAV held at 45 degrees elevation, tether 20 % longer than their distance. Scene "lying": flat
 // ground, the outlet 1.25 m up, the UAV held 5 m up and 5 m away, the excess tether laid straight
 // on the ground along the outlet-to-UAV line, ground contacts at both ends of every element
-// (friction 0.3).
+// (friction 0.3). Scene "wrap": below.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -13,6 +13,7 @@
 #include "marsupial/sim/exact_chain.hpp"
 
 #include "hanging_catenary.hpp"
+#include "wrap_scene.hpp"
 
 namespace {
 
@@ -136,6 +137,32 @@ void BM_ExactChainLying(benchmark::State& state) {
   state.counters["deepest_m"] = deepest;
 }
 BENCHMARK(BM_ExactChainLying)->Arg(100)->Arg(300)->Arg(700)->Unit(benchmark::kMicrosecond);
+
+// Scene "wrap" (the capstan test's): a U of 0.15 m elements laid half round a vertical column of
+// 0.05 m voxels (radius 0.5 m), no gravity, end A pulled along the legs at 0.1 m/s, end B a 0.5 kg
+// mass held back by 10 N, friction 0.3, stepped at 1 ms with the voxel contacts found every step;
+// timed over 2 s of sliding after 2.5 s. With the argument 0 the same chain and ends step without
+// contacts (the chain pulls straight through the column): the cost of a free chain of that length.
+void BM_ExactChainWrap(benchmark::State& state) {
+  const bool with_contacts = state.range(0) != 0;
+  marsupial::TetherConfig tether;
+  tether.friction = kFriction;
+  marsupial::bench::WrapRun run(marsupial::bench::WrapScene{}, tether);
+  const double dt = 0.001;
+  for (int i = 0; i < 2500; ++i) run.Step(dt, with_contacts);
+  long long solves = 0;
+  for (auto _ : state) {
+    const auto result = run.Step(dt, with_contacts);
+    solves += result.contact_solves;
+    benchmark::DoNotOptimize(result);
+  }
+  const int n = run.chain().size();
+  state.counters["elements"] = n;
+  state.counters["solves_per_step"] =
+      static_cast<double>(solves) / static_cast<double>(state.iterations());
+  state.counters["rtf"] = benchmark::Counter(dt, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_ExactChainWrap)->Arg(1)->Arg(0)->Iterations(2000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

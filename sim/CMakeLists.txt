@@ -8,6 +8,7 @@ marsupial_module(sim
     src/body_contact.cpp
     src/contact_geometry.cpp
     src/controllers.cpp
+    src/exact/chain_contacts.cpp
     src/exact/exact_chain.cpp
     src/exact/exact_tether.cpp
     src/hanging_start.cpp

@@ -1,6 +1,7 @@
 // ContactGeometry: what the tether can touch: a ground plane and the map's occupied voxel cubes.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -15,6 +16,9 @@ namespace marsupial::sim {
 struct ContactBox {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< [m].
   double size = 0.0;                                 ///< Edge length [m].
+  /// Faces whose neighbouring voxel is occupied too, bit 2k towards -axis k and 2k + 1 towards
+  /// +axis k: such a face and its edges lie inside the obstacles, not on their surface.
+  std::uint8_t covered = 0;
 };
 
 /// A cache of the voxels around one moving capsule: refilled only when the capsule leaves the
@@ -46,6 +50,8 @@ class ContactGeometry {
                  std::vector<ContactBox>* boxes) const;
 
  private:
+  void MarkCovered(const ContactCache& region, std::vector<ContactBox>* boxes) const;
+
   const maps::OccupancyMap* map_ = nullptr;    // The world's map, when there is one.
   const maps::OccupancyMap* extra_ = nullptr;  // Its obstacles, when not all in the map.
   std::optional<double> plane_z_;

@@ -2,6 +2,7 @@
 // holds, each cube once.
 #include "contact_geometry.hpp"
 
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -47,14 +48,21 @@ Box Workspace() {
   return workspace;
 }
 
-// The cubes BoxesNear returns for a capsule through the block, with a generous margin.
-std::vector<ContactBox> NearBlock(const maps::World& world) {
+// The cubes BoxesNear returns for a capsule through the block within `margin` [m] (generous),
+// and the region it fetched into `cache`.
+std::vector<ContactBox> NearBlock(const maps::World& world,
+                                  double margin = 0.2,
+                                  ContactCache* cache = nullptr) {
   const Model model = MakeModel(RobotConfig{}, TetherConfig{}, SimConfig{}, &world);
   const ContactGeometry geometry(model);
-  ContactCache cache;
+  ContactCache own;
   std::vector<ContactBox> boxes;
-  geometry.BoxesNear(
-      Vector3d(0.8, 1.15, 0.65), Vector3d(1.5, 1.15, 0.65), 0.01, 0.2, &cache, &boxes);
+  geometry.BoxesNear(Vector3d(0.8, 1.15, 0.65),
+                     Vector3d(1.5, 1.15, 0.65),
+                     0.01,
+                     margin,
+                     cache != nullptr ? cache : &own,
+                     &boxes);
   return boxes;
 }
 
@@ -78,6 +86,43 @@ TEST(ContactGeometry, ObstaclesInTheMapAreTouchedOnce) {
                                       std::nullopt,
                                       Workspace());
   EXPECT_EQ(NearBlock(world).size(), 27U);
+}
+
+// Whether `centres` holds a cube at `p`.
+bool Holds(const std::vector<Vector3d>& centres, const Vector3d& p) {
+  return std::any_of(
+      centres.begin(), centres.end(), [&](const Vector3d& c) { return (c - p).norm() < 1e-9; });
+}
+
+// Every cube of the cache's region, at its border too, has its covered faces exactly where the
+// voxel list holds a neighbour.
+void ExpectCoveredFacesOf(const maps::World& world, const std::vector<Vector3d>& all) {
+  ContactCache cache;
+  NearBlock(world, 0.6, &cache);
+  ASSERT_GT(cache.boxes.size(), 27U);
+  for (const ContactBox& box : cache.boxes) {
+    for (int bit = 0; bit < 6; ++bit) {
+      Vector3d neighbour = box.centre;
+      neighbour[bit / 2] += (bit % 2 == 0 ? -1.0 : 1.0) * kResolution;
+      EXPECT_EQ((box.covered >> bit) & 1U, Holds(all, neighbour) ? 1U : 0U)
+          << "cube at " << box.centre.transpose() << ", face " << bit;
+    }
+  }
+}
+
+TEST(ContactGeometry, CoveredFacesAreThoseNextToAnOccupiedCube) {
+  std::vector<Vector3d> all = Floor();
+  const std::vector<Vector3d> block = Block();
+  all.insert(all.end(), block.begin(), block.end());
+  const maps::World in_map = maps::MakeWorld(
+      maps::OccupancyMap::FromVoxels(kResolution, all), std::nullopt, std::nullopt, Workspace());
+  ExpectCoveredFacesOf(in_map, all);
+  // The block only in the obstacles file.
+  const maps::World apart = maps::MakeWorld(maps::OccupancyMap::FromVoxels(kResolution, Floor()),
+                                            maps::OccupancyMap::FromVoxels(kResolution, block),
+                                            std::nullopt,
+                                            Workspace());
+  ExpectCoveredFacesOf(apart, all);
 }
 
 }  // namespace

@@ -1,18 +1,13 @@
 // Tests of the exact backend's contacts: a tether pulled around a voxel column (capstan).
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "marsupial/maps/occupancy_map.hpp"
-#include "marsupial/maps/world.hpp"
 #include "marsupial/sim/exact_chain.hpp"
-#include "marsupial/sim/model.hpp"
 
-#include "contact_geometry.hpp"
-#include "exact/chain_contacts.hpp"
+#include "wrap_scene.hpp"
 
 namespace marsupial::sim {
 namespace {
@@ -60,80 +55,27 @@ double TurningAngle(const ExactChain& chain, int j) {
 // speed, its end B a 0.5 kg mass held back by a constant 10 N along +x: the tether slides around
 // the column by half a turn, so the tension ratio across the wrap is the capstan's e^(mu pi).
 TEST(ExactTetherContacts, TetherSlidingAroundAVoxelColumnFollowsTheCapstanEquation) {
-  const double resolution = 0.05;
-  const double column_radius = 0.5;
-  const double mu = 0.3;
-  const double z = 0.025;
-  std::vector<Vector3d> voxels;
-  for (int ix = -12; ix < 12; ++ix) {
-    for (int iy = -12; iy < 12; ++iy) {
-      const double x = (ix + 0.5) * resolution;
-      const double y = (iy + 0.5) * resolution;
-      if (std::hypot(x, y) > column_radius) continue;
-      for (int iz = -4; iz < 4; ++iz) voxels.emplace_back(x, y, (iz + 0.5) * resolution);
-    }
-  }
-  Box workspace;
-  workspace.min = Vector3d(-1.0, -1.0, -0.5);
-  workspace.max = Vector3d(3.0, 1.0, 0.5);
-  const maps::World world = maps::MakeWorld(
-      maps::OccupancyMap::FromVoxels(resolution, voxels), std::nullopt, std::nullopt, workspace);
+  const bench::WrapScene scene;
+  const std::vector<Vector3d> voxels = scene.Voxels();
   TetherConfig tether;
-  tether.friction = mu;
-  const Model model = MakeModel(RobotConfig{}, tether, SimConfig{}, &world);
-  const ContactGeometry geometry(model);
-  ASSERT_TRUE(geometry.has_map());
-
-  // The U: a leg at y = +r from x = 2 to 0, a half circle round the far side, a leg at y = -r.
-  const double r = 0.56;
-  const double leg = 2.0;
-  const double total = 2.0 * leg + kPi * r;
-  auto point_at = [&](double s) -> Vector3d {
-    if (s <= leg) return {leg - s, r, z};
-    if (s <= leg + kPi * r) {
-      const double phi = 0.5 * kPi + (s - leg) / r;
-      return {r * std::cos(phi), r * std::sin(phi), z};
-    }
-    return {s - leg - kPi * r, -r, z};
-  };
-  std::vector<Vector3d> joints;
-  const int n = static_cast<int>(std::round(total / tether.element_length));
-  for (int j = 0; j <= n; ++j) joints.push_back(point_at(total * j / n));
-  ExactChainParams params = ExactChainParamsFrom(tether);
-  params.gravity = Vector3d::Zero();
-  ExactChain chain(params, joints);
-
-  const double mass_b = 0.5;
-  const Vector3d pull_b(10.0, 0.0, 0.0);
-  const double speed_a = 0.1;
+  tether.friction = 0.3;
+  const double mu = tether.friction;
+  bench::WrapRun run(scene, tether);
+  const ExactChain& chain = run.chain();
   const double dt = 0.001;
-  ChainEnd a;
-  a.p_W = joints.front();
-  ChainEnd b;
-  b.p_W = joints.back();
-  b.mobility = Eigen::Matrix3d::Identity() / mass_b;
-  b.a_W = pull_b / mass_b;
-
-  std::vector<ContactCache> caches;
-  std::vector<ContactBox> boxes;
-  std::vector<ChainContact> contacts;
   double deepest = 0.0;  // Most negative capsule gap to a cube [m].
   double ratio_sum = 0.0;
   double capstan_sum = 0.0;
   double angle_sum = 0.0;
   int samples = 0;
-  const double settle_s = 2.0;
   const double end_s = 6.0;
   const int steps = static_cast<int>(std::round(end_s / dt));
+  long long sliding_solves = 0;  // Contact re-solves while the tether slides.
   for (int step = 1; step <= steps; ++step) {
-    const double t = step * dt;
-    a.v_W = t > settle_s ? Vector3d(speed_a, 0.0, 0.0) : Vector3d::Zero();
-    FindChainContacts(chain, geometry, tether.radius, 0.02, &caches, &boxes, &contacts);
-    const ChainStepResult result = chain.Step(dt, a, b, 0.0, contacts, mu);
+    const ChainStepResult result = run.Step(dt, true);
+    const double t = run.time();
     ASSERT_EQ(result.status, ChainStepStatus::kOk) << "t = " << t;
-    a.p_W += dt * a.v_W;
-    b.v_W += dt * (b.a_W + result.f_W_b / mass_b);
-    b.p_W += dt * b.v_W;
+    if (t > scene.settle_s) sliding_solves += result.contact_solves;
     if (step % 20 != 0) continue;
 
     // Penetration of every capsule into the exact voxel cubes, and which elements touch.
@@ -142,9 +84,9 @@ TEST(ExactTetherContacts, TetherSlidingAroundAVoxelColumnFollowsTheCapstanEquati
       const Vector3d p0 = chain.JointPosition(i);
       const Vector3d p1 = chain.JointPosition(i + 1);
       for (const Vector3d& centre : voxels) {
-        if (std::abs(centre.z() - z) > resolution) continue;
+        if (std::abs(centre.z() - scene.z) > scene.resolution) continue;
         if ((centre - 0.5 * (p0 + p1)).norm() > 0.5 * chain.element_length(i) + 0.1) continue;
-        const double gap = SegmentCubeDistance(p0, p1, centre, resolution) - tether.radius;
+        const double gap = SegmentCubeDistance(p0, p1, centre, scene.resolution) - tether.radius;
         deepest = std::min(deepest, gap);
         if (gap < 1e-3) touching[i] = true;
       }
@@ -169,16 +111,20 @@ TEST(ExactTetherContacts, TetherSlidingAroundAVoxelColumnFollowsTheCapstanEquati
   RecordProperty("capstan_measured_angles", std::to_string(capstan_measured));
   RecordProperty("wrap_angle_rad", std::to_string(angle_sum / samples));
   RecordProperty("deepest_m", std::to_string(deepest));
+  const double solves_per_step =
+      static_cast<double>(sliding_solves) / std::round((end_s - scene.settle_s) / dt);
+  RecordProperty("contact_solves_per_step", std::to_string(solves_per_step));
   std::printf(
       "tension ratio %.4f, e^(mu pi) %.4f, capstan over measured angles %.4f "
-      "(mean wrap %.4f rad), deepest %.2e m\n",
+      "(mean wrap %.4f rad), deepest %.2e m, %.2f contact re-solves per step sliding\n",
       ratio,
       capstan_ideal,
       capstan_measured,
       angle_sum / samples,
-      deepest);
+      deepest,
+      solves_per_step);
   // The far end slid towards the column: the tether really moved round it.
-  EXPECT_LT(b.p_W.x(), leg - 0.3);
+  EXPECT_LT(run.end_b().p_W.x(), scene.leg - 0.3);
   EXPECT_NEAR(ratio, capstan_ideal, 0.10 * capstan_ideal);
   EXPECT_NEAR(ratio, capstan_measured, 0.05 * capstan_measured);
   EXPECT_GT(deepest, -2e-3);

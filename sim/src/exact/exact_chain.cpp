@@ -30,9 +30,9 @@ constexpr double kMergeFraction = 0.2;
 // this many re-solves.
 constexpr double kContactVelocityTolerance = 1e-5;
 constexpr int kContactIterations = 30;
-// Over-relaxation of the contact iterations: the step on each impulse is this times the one
-// the mobility bound gives (which undershoots: a resting chain's contacts share its tension).
-constexpr double kContactRelaxation = 1.5;
+// A solve stopped by kContactIterations with a velocity change above this left an unsettled
+// (possibly infeasible) set [m/s].
+constexpr double kContactSettledVelocity = 1e-3;
 
 // Transverse and axial inertia of a capsule of the given mass with a cylinder of `length`
 // (ODE's dMassSetCapsule scaled to the mass).
@@ -374,6 +374,18 @@ void LeftBlocks(int k,
   }
 }
 
+// The impulse nearest to `impulse` that does not pull along `normal`, with its tangential part
+// cut to the friction disc of its normal part.
+Vector3d FrictionDisc(const Vector3d& impulse, const Vector3d& normal, double friction) {
+  const double along = impulse.dot(normal);
+  const double pressing = std::max(0.0, along);
+  Vector3d tangent = impulse - along * normal;
+  const double limit = friction * pressing;
+  const double norm = tangent.norm();
+  if (norm > limit) tangent *= norm > 0.0 ? limit / norm : 0.0;
+  return pressing * normal + tangent;
+}
+
 }  // namespace
 
 // Block LDL^T of the banded system by two sweeps that meet in the middle, side by side: rows 0
@@ -555,23 +567,24 @@ void ExactChain::BackSubstitute() {
 }
 
 void ExactChain::WarmStart(const std::vector<ChainContact>& contacts) {
-  // A ground contact starts from the force of the last Step's ground contact of the same
-  // element nearest along its axis (a resting chain's weight barely changes), others from zero:
-  // around an obstacle the tension couples the contacts, the iterations move slowly there, and a
-  // start from the last Step's forces lags behind a sliding tether (its friction falls short of the
-  // capstan equation's). Both lists run by element from end B (as FindChainContacts gives them); a
-  // contact out of that order starts from zero.
+  // A contact starts from the force of the last Step's contact of the same element and kind
+  // (ground or voxel) with its normal within kSameNormal, the nearest along the axis; others
+  // from zero. Both lists run by element from end B (as FindChainContacts gives them); a contact
+  // out of that order starts from zero.
+  constexpr double kSameNormal = 0.985;  // cos 10 degrees.
   contact_force_.assign(contacts.size(), Vector3d::Zero());
   std::size_t k = 0;
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     const int e = contacts[c].element_from_b;
     while (k < last_contacts_.size() && last_contacts_[k].element_from_b < e) ++k;
-    if (!contacts[c].ground) continue;
     double nearest = std::numeric_limits<double>::infinity();  // Along the axis [m].
     for (std::size_t j = k; j < last_contacts_.size() && last_contacts_[j].element_from_b == e;
          ++j) {
       const double along = std::abs(last_contacts_[j].s - contacts[c].s);
-      if (last_contacts_[j].ground && along < nearest) {
+      const bool same = (contacts[c].ground || last_contacts_settled_) &&
+                        last_contacts_[j].ground == contacts[c].ground &&
+                        last_contacts_[j].n_W.dot(contacts[c].n_W) >= kSameNormal;
+      if (same && along < nearest) {
         nearest = along;
         contact_force_[c] = last_contact_force_[j];
       }
@@ -584,9 +597,9 @@ void ExactChain::WarmStart(const std::vector<ChainContact>& contacts) {
 
 void ExactChain::PrepareContacts(double h) {
   // Per contact, constant over the step's iterations: the arm from the element's centre, the
-  // free mobility of the element at the point times its number of contacts (an upper bound on
-  // the chain's, so the iterations undershoot and converge) and the normal velocity aimed at.
-  // The warm start's impulses go on the right-hand side before the factorisation.
+  // free mobility of the element at the point times its number of contacts (a bound on the
+  // chain's mobility over all its contacts: joints only lower it) and the normal velocity aimed
+  // at. The warm start's impulses go on the right-hand side before the factorisation.
   const int n = size();
   contacts_per_element_.assign(n, 0);
   live_contacts_ = 0;
@@ -612,8 +625,7 @@ void ExactChain::PrepareContacts(double h) {
     const Vector3d arm = std::clamp(contacts_[c].s, -0.5 * l_[i], 0.5 * l_[i]) * a_axis_[i];
     const double inertia = inertia_t_[i] + h * 2.0 * params_.joint_damping;
     contact_arm_[c] = arm;
-    contact_mobility_[c] =
-        (minv_[i] + arm.squaredNorm() / inertia) * contacts_per_element_[i] / kContactRelaxation;
+    contact_mobility_[c] = (minv_[i] + arm.squaredNorm() / inertia) * contacts_per_element_[i];
     const double gap = contact_gap_[c];
     contact_target_[c] = gap >= 0.0 ? -gap / h : -0.2 * gap / h;
   }
@@ -636,10 +648,12 @@ void ExactChain::AddContactImpulses() {
 }
 
 void ExactChain::SolveContacts(double h, double friction) {
-  // Projected Jacobi iterations on the contact impulses, each followed by an exact re-solve of
-  // the chain with the same factorisation: the joints hold exactly whatever the contacts do.
-  // They stop once no contact's velocity would change by more than kContactVelocityTolerance,
-  // keeping the impulses the chain was solved with.
+  // Accelerated projected gradient iterations on the contact impulses (Nesterov's momentum,
+  // restarted whenever the step turns against the last one), each followed by an exact re-solve
+  // of the chain with the same factorisation: the joints hold exactly whatever the contacts do.
+  // The step on each impulse is one over its mobility bound, which bounds the contacts' coupled
+  // mobility too. They stop once no contact's velocity would change by more than
+  // kContactVelocityTolerance, keeping the impulses the chain was solved with.
   active_contacts_ = 0;
   if (live_contacts_ == 0) return;
   const int n = size();
@@ -650,28 +664,38 @@ void ExactChain::SolveContacts(double h, double friction) {
     return v_center + sol_[SpinRow(i)].cross(contact_arm_[c]);
   };
   contact_next_.resize(contacts_.size());
+  contact_previous_ = contact_impulse_;
+  double theta = 1.0;  // Momentum sequence.
   for (int iteration = 0; iteration < kContactIterations; ++iteration) {
-    double change = 0.0;  // Largest velocity change the update would make [m/s].
+    double change = 0.0;   // Largest velocity change the update would make [m/s].
+    double turning = 0.0;  // Gradient along the last step: positive when it overshot.
     for (std::size_t c = 0; c < contacts_.size(); ++c) {
       const int i = n - 1 - contacts_[c].element_from_b;
       contact_next_[c] = contact_impulse_[c];
       if (i < 0 || i >= n) continue;
-      const Vector3d u = point_velocity(c, i);
       const double mobility = contact_mobility_[c];
       const Vector3d& normal = contacts_[c].n_W;
-      const Vector3d impulse = contact_impulse_[c];
-      const double lambda_n =
-          std::max(0.0, impulse.dot(normal) - (u.dot(normal) - contact_target_[c]) / mobility);
-      Vector3d tangent = impulse - impulse.dot(normal) * normal;
-      tangent -= (u - u.dot(normal) * normal) / mobility;
-      const double limit = friction * lambda_n;
-      const double norm = tangent.norm();
-      if (norm > limit) tangent *= norm > 0.0 ? limit / norm : 0.0;
-      contact_next_[c] = lambda_n * normal + tangent;
+      const Vector3d error = point_velocity(c, i) - contact_target_[c] * normal;  // [m/s]
+      const Vector3d& impulse = contact_impulse_[c];
+      contact_next_[c] = FrictionDisc(impulse - error / mobility, normal, friction);
       change = std::max(change, (contact_next_[c] - impulse).norm() * mobility);
+      turning +=
+          (impulse - contact_next_[c]).dot(contact_next_[c] - contact_previous_[c]) / mobility;
     }
     if (change <= kContactVelocityTolerance) break;
-    contact_impulse_.swap(contact_next_);
+    if (iteration + 1 == kContactIterations && change > kContactSettledVelocity) {
+      contacts_settled_ = false;
+    }
+    if (turning > 0.0) theta = 1.0;
+    const double theta_next = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * theta * theta));
+    const double momentum = (theta - 1.0) / theta_next;
+    theta = theta_next;
+    for (std::size_t c = 0; c < contacts_.size(); ++c) {
+      const Vector3d& next = contact_next_[c];
+      contact_impulse_[c] =
+          FrictionDisc(next + momentum * (next - contact_previous_[c]), contacts_[c].n_W, friction);
+      contact_previous_[c] = next;
+    }
     rhs_ = rhs_base_;
     AddContactImpulses();
     Solve();
@@ -887,12 +911,14 @@ ChainStepResult ExactChain::Step(double dt,
   Vector3d impulse_b = Vector3d::Zero();
   WarmStart(contacts);
   contact_solves_ = 0;
+  contacts_settled_ = true;
   for (int s = 0; s < result.substeps; ++s) {
     SubStep(result.step_s, payout_rate, friction);
     impulse_a -= result.step_s * force_.front();
     impulse_b += result.step_s * force_.back();
   }
   last_contacts_.swap(contacts_);
+  last_contacts_settled_ = contacts_settled_;
   last_contact_force_.swap(contact_force_);
   result.contacts = active_contacts_;
   result.contact_solves = contact_solves_;

@@ -84,8 +84,7 @@ class ExactTether final : public TetherPhysics {
   int ahead_steps_ = 0;                  // World steps the chain is ahead of the world.
   std::vector<ChainContact> chain_contacts_;
   mutable std::vector<Eigen::Vector3d> joint_positions_;  // HangingJoints' scratch space.
-  std::vector<ContactCache> caches_;                      // By element index from the UAV.
-  std::vector<ContactBox> boxes_;
+  std::vector<ElementContactCache> caches_;               // By element index from the UAV.
   Eigen::Vector3d uav_force_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d drum_force_ = Eigen::Vector3d::Zero();
   int contact_count_ = 0;
@@ -234,7 +233,6 @@ void ExactTether::AdvanceChain(double h, double payout_rate, bool uav_free) {
                       model_->tether.radius,
                       kContactMargin + 2.0 * speed * h,
                       &caches_,
-                      &boxes_,
                       &chain_contacts_);
   }
   const ChainStepResult r = chain_->Step(
@@ -309,175 +307,6 @@ void ExactTether::HangingJoints(std::vector<TetherJointState>* joints) const {
 }
 
 }  // namespace
-
-void SegmentBoxClosest(const Eigen::Vector3d& a,
-                       const Eigen::Vector3d& b,
-                       const ContactBox& box,
-                       Eigen::Vector3d* on_segment,
-                       Eigen::Vector3d* on_box) {
-  // The squared distance of a + t (b - a) to the cube is convex and piecewise quadratic in t,
-  // with breaks where a coordinate enters or leaves the cube's slab: minimise it exactly on
-  // each piece.
-  const Eigen::Vector3d lo = box.centre.array() - 0.5 * box.size;
-  const Eigen::Vector3d hi = box.centre.array() + 0.5 * box.size;
-  const Eigen::Vector3d d = b - a;
-  double breaks[8];
-  int count = 0;
-  breaks[count++] = 0.0;
-  for (int k = 0; k < 3; ++k) {
-    if (std::abs(d[k]) < 1e-300) continue;
-    for (const double bound : {lo[k], hi[k]}) {
-      const double t = (bound - a[k]) / d[k];
-      if (t > 0.0 && t < 1.0) breaks[count++] = t;
-    }
-  }
-  breaks[count++] = 1.0;
-  for (int i = 1; i < count; ++i) {
-    for (int j = i; j > 0 && breaks[j - 1] > breaks[j]; --j) std::swap(breaks[j - 1], breaks[j]);
-  }
-  auto squared = [&](double t) {
-    const Eigen::Vector3d p = a + t * d;
-    return (p - p.cwiseMax(lo).cwiseMin(hi)).squaredNorm();
-  };
-  double best_t = 0.0;
-  double best = squared(0.0);
-  for (int piece = 0; piece + 1 < count; ++piece) {
-    const double t0 = breaks[piece];
-    const double t1 = breaks[piece + 1];
-    // On this piece each coordinate is either inside its slab or beyond one face.
-    const Eigen::Vector3d mid = a + 0.5 * (t0 + t1) * d;
-    double quadratic = 0.0;
-    double linear = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      double face = 0.0;
-      if (mid[k] < lo[k]) {
-        face = lo[k];
-      } else if (mid[k] > hi[k]) {
-        face = hi[k];
-      } else {
-        continue;
-      }
-      quadratic += d[k] * d[k];
-      linear += d[k] * (a[k] - face);
-    }
-    double t = t1;
-    if (quadratic > 0.0) t = std::clamp(-linear / quadratic, t0, t1);
-    const double value = squared(t);
-    if (value < best) {
-      best = value;
-      best_t = t;
-    }
-  }
-  *on_segment = a + best_t * d;
-  *on_box = on_segment->cwiseMax(lo).cwiseMin(hi);
-}
-
-namespace {
-
-// One element's voxel contacts, contacts[begin, end): those of its end joint (the ground
-// plane's point) in [begin, segment), the segment's nearest points after. Keeps, per direction
-// (normals within 10 degrees), the joint's nearest cube, and the segment's nearest point when it
-// lies deeper by more than kEdge (an edge or a corner under the element): the cubes of a flat
-// face would otherwise hold the element at several points, a redundant set the contact
-// iterations only slowly share the load over.
-void KeepSupportContacts(std::size_t begin,
-                         std::size_t segment,
-                         std::vector<char>* kept,
-                         std::vector<ChainContact>* contacts) {
-  constexpr double kSameNormal = 0.985;  // cos 10 degrees.
-  constexpr double kEdge = 1e-3;         // [m].
-  std::vector<ChainContact>& all = *contacts;
-  auto same = [&](std::size_t c, std::size_t d) {
-    return all[c].n_W.dot(all[d].n_W) >= kSameNormal;
-  };
-  // Nearer, ties to the first: order-independent, whatever the cubes' order.
-  auto nearer = [&](std::size_t d, std::size_t c) {
-    return all[d].distance < all[c].distance || (all[d].distance == all[c].distance && d < c);
-  };
-  kept->assign(all.size() - begin, 1);
-  for (std::size_t c = begin; c < all.size(); ++c) {
-    const bool at_joint = c < segment;
-    for (std::size_t d = begin; d < all.size() && (*kept)[c - begin]; ++d) {
-      if (d == c || !same(c, d)) continue;
-      if ((d < segment) == at_joint) {
-        if (nearer(d, c)) (*kept)[c - begin] = 0;
-      } else if (!at_joint && all[d].distance <= all[c].distance + kEdge) {
-        (*kept)[c - begin] = 0;  // A joint holds this face: not an edge under the element.
-      }
-    }
-  }
-  std::size_t out = begin;
-  for (std::size_t c = begin; c < all.size(); ++c) {
-    if ((*kept)[c - begin]) all[out++] = all[c];
-  }
-  all.resize(out);
-}
-
-}  // namespace
-
-void FindChainContacts(const ExactChain& chain,
-                       const ContactGeometry& geometry,
-                       double radius,
-                       double margin,
-                       std::vector<ContactCache>* caches,
-                       std::vector<ContactBox>* boxes,
-                       std::vector<ChainContact>* contacts) {
-  contacts->clear();
-  const int n = chain.size();
-  caches->resize(n);
-  std::vector<char> kept;
-  for (int from_b = 0; from_b < n; ++from_b) {
-    const int i = n - 1 - from_b;
-    const Eigen::Vector3d& c = chain.center(i);
-    const Eigen::Vector3d u = chain.axis(i);
-    const double half = 0.5 * chain.element_length(i);
-    const Eigen::Vector3d a = c - half * u;
-    const Eigen::Vector3d b = c + half * u;
-    if (const auto plane = geometry.plane_z()) {
-      // Each joint once, on the element before it from end A (the outlet, joint 0, is held).
-      const double gap = b.z() - radius - *plane;
-      if (gap < margin) contacts->push_back({from_b, half, Eigen::Vector3d::UnitZ(), gap});
-    }
-    if (!geometry.has_map()) continue;
-    const std::size_t voxels_begin = contacts->size();
-    geometry.BoxesNear(a, b, radius, margin, &(*caches)[from_b], boxes);
-    for (const ContactBox& box : *boxes) {
-      // The element's end joint, as on the ground plane (a joint inside the cube is left to
-      // the segment's contact below).
-      Eigen::Vector3d joint;
-      Eigen::Vector3d on_box;
-      SegmentBoxClosest(b, b, box, &joint, &on_box);
-      const Eigen::Vector3d out = joint - on_box;
-      const double gap = out.norm() - radius;
-      if (out.norm() > 1e-12 && gap < margin) {
-        contacts->push_back({from_b, half, out.normalized(), gap, false});
-      }
-    }
-    const std::size_t segment_begin = contacts->size();
-    for (const ContactBox& box : *boxes) {
-      Eigen::Vector3d p;
-      Eigen::Vector3d q;
-      SegmentBoxClosest(a, b, box, &p, &q);
-      Eigen::Vector3d normal = p - q;
-      double gap = normal.norm() - radius;
-      if (normal.norm() > 1e-12) {
-        normal.normalize();
-      } else {
-        // The axis is inside the cube: out through the nearest face.
-        const Eigen::Vector3d rel = p - box.centre;
-        int axis = 0;
-        rel.cwiseAbs().maxCoeff(&axis);
-        normal = Eigen::Vector3d::Zero();
-        normal[axis] = rel[axis] >= 0.0 ? 1.0 : -1.0;
-        gap = -(0.5 * box.size - std::abs(rel[axis])) - radius;
-      }
-      if (gap < margin) {
-        contacts->push_back({from_b, (p - c).dot(u), normal, gap, false});
-      }
-    }
-    KeepSupportContacts(voxels_begin, segment_begin, &kept, contacts);
-  }
-}
 
 std::unique_ptr<TetherPhysics> MakeExactTether(const TetherInit& init) {
   return std::make_unique<ExactTether>(init);

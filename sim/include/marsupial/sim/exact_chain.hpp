@@ -73,8 +73,8 @@ struct ChainContact {
   double s = 0.0;          ///< Point on the element's axis from its centre [m], in [-l/2, l/2].
   Eigen::Vector3d n_W = Eigen::Vector3d::UnitZ();  ///< Unit normal out of the obstacle.
   double distance = 0.0;  ///< Gap between the capsule surface and the obstacle [m], < 0 inside.
-  /// On the ground plane, not a voxel cube: a ground contact starts from the last Step's ground
-  /// contact of the same element.
+  /// On the ground plane, not a voxel cube: a contact starts from the force of the last Step's
+  /// contact of the same element, kind and direction.
   bool ground = true;
 };
 
@@ -194,15 +194,21 @@ class ExactChain {
   std::vector<Eigen::Matrix3d> proj_dinv_, proj_lower_;
   std::vector<Eigen::Vector3d> proj_sol_;
   // Contacts of the current Step, their gaps left, their impulses, the impulses of the next
-  // iteration and the forces the next solve starts from; those of the last Step.
+  // and of the last iteration and the forces the next solve starts from; those of the last Step.
   std::vector<ChainContact> contacts_, last_contacts_;
   std::vector<double> contact_gap_;
-  std::vector<Eigen::Vector3d> contact_impulse_, contact_next_, contact_force_, last_contact_force_;
+  std::vector<Eigen::Vector3d> contact_impulse_, contact_next_, contact_previous_;
+  std::vector<Eigen::Vector3d> contact_force_, last_contact_force_;
   int live_contacts_ = 0;
   std::vector<Eigen::Vector3d> rhs_base_, element_impulse_;
   std::vector<int> contacts_per_element_;
   std::vector<Eigen::Vector3d> contact_arm_;
   std::vector<double> contact_mobility_, contact_target_;
+  // Whether every contact solve of the current Step, of the last one, came near its tolerance:
+  // voxel contacts start from the last Step's forces only then (an infeasible set, such as a chain
+  // squeezed between opposite faces, would otherwise carry growing impulses on).
+  bool contacts_settled_ = true;
+  bool last_contacts_settled_ = false;
   int active_contacts_ = 0;
   int contact_solves_ = 0;    // Re-solves of the current Step.
   double stable_step_ = 0.0;  // StableStep of the present state [s].
