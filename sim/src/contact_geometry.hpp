@@ -19,6 +19,9 @@ struct ContactBox {
   /// Faces whose neighbouring voxel is occupied too, bit 2k towards -axis k and 2k + 1 towards
   /// +axis k: such a face and its edges lie inside the obstacles, not on their surface.
   std::uint8_t covered = 0;
+
+  /// Whether face `face` (2k towards -axis k, 2k + 1 towards +axis k) is covered.
+  bool Covered(int face) const { return ((covered >> face) & 1U) != 0; }
 };
 
 /// A cache of the voxels around one moving capsule: refilled only when the capsule leaves the

@@ -85,8 +85,8 @@ bool NearestOnCoveredFace(const ContactBox& box, const Eigen::Vector3d& p) {
   const double half = 0.5 * box.size;
   for (int axis = 0; axis < 3; ++axis) {
     const double offset = p[axis] - box.centre[axis];
-    if (offset < -half && (box.covered & (1U << (2 * axis))) != 0) return true;
-    if (offset > half && (box.covered & (1U << (2 * axis + 1))) != 0) return true;
+    if ((offset < -half && box.Covered(2 * axis)) || (offset > half && box.Covered(2 * axis + 1)))
+      return true;
   }
   return false;
 }
@@ -97,7 +97,7 @@ bool NearestOnCoveredFace(const ContactBox& box, const Eigen::Vector3d& p) {
 bool InsideFlatFace(const ContactBox& box) {
   int axes = 0;
   for (int axis = 0; axis < 3; ++axis) {
-    if (((box.covered >> (2 * axis)) & 3U) != 3U) ++axes;
+    if (!box.Covered(2 * axis) || !box.Covered(2 * axis + 1)) ++axes;
   }
   return axes <= 1;
 }
@@ -133,8 +133,8 @@ bool SegmentMeetsBox(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const C
   double t0 = 0.0;
   double t1 = 1.0;
   for (int axis = 0; axis < 3; ++axis) {
-    const double lo = box.centre[axis] - half - a[axis];
-    const double hi = box.centre[axis] + half - a[axis];
+    const double lo = lo_box[axis] - a[axis];
+    const double hi = hi_box[axis] - a[axis];
     const double d = b[axis] - a[axis];
     if (d == 0.0) {
       if (lo > 0.0 || hi < 0.0) return false;
@@ -156,7 +156,7 @@ Eigen::Vector3d NearestOpenFace(const ContactBox& box, const Eigen::Vector3d& p,
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   *depth = std::numeric_limits<double>::infinity();
   for (int face = 0; face < 6; ++face) {
-    if (!buried && (box.covered & (1U << face)) != 0) continue;
+    if (!buried && box.Covered(face)) continue;
     const double side = face % 2 == 0 ? -1.0 : 1.0;
     const double below = 0.5 * box.size - side * (p[face / 2] - box.centre[face / 2]);
     if (below < *depth) {
@@ -177,11 +177,10 @@ void KeepSupportContacts(std::size_t begin,
                          std::size_t segment,
                          std::vector<char>* kept,
                          std::vector<ChainContact>* contacts) {
-  constexpr double kSameNormal = 0.985;  // cos 10 degrees.
-  constexpr double kEdge = 1e-3;         // [m].
+  constexpr double kEdge = 1e-3;  // [m].
   std::vector<ChainContact>& all = *contacts;
   auto same = [&](std::size_t c, std::size_t d) {
-    return all[c].n_W.dot(all[d].n_W) >= kSameNormal;
+    return all[c].n_W.dot(all[d].n_W) >= kSameContactDirection;
   };
   // Nearer, ties to the first: order-independent, whatever the cubes' order.
   auto nearer = [&](std::size_t d, std::size_t c) {

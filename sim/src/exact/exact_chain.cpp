@@ -568,10 +568,9 @@ void ExactChain::BackSubstitute() {
 
 void ExactChain::WarmStart(const std::vector<ChainContact>& contacts) {
   // A contact starts from the force of the last Step's contact of the same element and kind
-  // (ground or voxel) with its normal within kSameNormal, the nearest along the axis; others
-  // from zero. Both lists run by element from end B (as FindChainContacts gives them); a contact
-  // out of that order starts from zero.
-  constexpr double kSameNormal = 0.985;  // cos 10 degrees.
+  // (ground or voxel) with its normal within kSameContactDirection, the nearest along the axis;
+  // others from zero. Both lists run by element from end B (as FindChainContacts gives them); a
+  // contact out of that order starts from zero.
   contact_force_.assign(contacts.size(), Vector3d::Zero());
   std::size_t k = 0;
   for (std::size_t c = 0; c < contacts.size(); ++c) {
@@ -583,7 +582,7 @@ void ExactChain::WarmStart(const std::vector<ChainContact>& contacts) {
       const double along = std::abs(last_contacts_[j].s - contacts[c].s);
       const bool same = (contacts[c].ground || last_contacts_settled_) &&
                         last_contacts_[j].ground == contacts[c].ground &&
-                        last_contacts_[j].n_W.dot(contacts[c].n_W) >= kSameNormal;
+                        last_contacts_[j].n_W.dot(contacts[c].n_W) >= kSameContactDirection;
       if (same && along < nearest) {
         nearest = along;
         contact_force_[c] = last_contact_force_[j];

@@ -67,6 +67,10 @@ struct ChainEnd {
   Eigen::Matrix3d mobility = Eigen::Matrix3d::Zero();
 };
 
+/// Two contacts of one element whose normals' cosine is at least this (10 degrees) push the
+/// same way: one is kept, and one starts from the other's force of the last Step.
+inline constexpr double kSameContactDirection = 0.985;
+
 /// A point of an element that touches (or may touch within the step) the ground or a voxel.
 struct ChainContact {
   int element_from_b = 0;  ///< Element index counted from end B (0 = the element at end B).
