@@ -11,6 +11,8 @@
 
 #include "marsupial/mission/input_error.hpp"
 
+#include "coulomb_block.hpp"
+
 namespace marsupial::sim {
 namespace {
 
@@ -33,6 +35,13 @@ constexpr int kContactIterations = 30;
 // A solve stopped by kContactIterations with a velocity change above this left an unsettled
 // (possibly infeasible) set [m/s].
 constexpr double kContactSettledVelocity = 1e-3;
+// Gradient iterations before a few contacts are solved through a Delassus matrix built afresh,
+// and the factor by which each such step must cut the velocity change for W to be kept.
+constexpr int kGradientBeforeBlock = 4;
+constexpr double kBlockContraction = 0.25;
+constexpr int kBlockBuilds = 2;  // At most, per solve.
+// Contacts deeper than this are pushed out by the gradient alone [m].
+constexpr double kBlockDepth = 0.002;
 
 // Transverse and axial inertia of a capsule of the given mass with a cylinder of `length`
 // (ODE's dMassSetCapsule scaled to the mass).
@@ -376,6 +385,12 @@ void LeftBlocks(int k,
 
 // The impulse nearest to `impulse` that does not pull along `normal`, with its tangential part
 // cut to the friction disc of its normal part.
+Matrix3d Skew(const Vector3d& v) {
+  Matrix3d s;
+  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return s;
+}
+
 Vector3d FrictionDisc(const Vector3d& impulse, const Vector3d& normal, double friction) {
   const double along = impulse.dot(normal);
   const double pressing = std::max(0.0, along);
@@ -632,17 +647,147 @@ void ExactChain::PrepareContacts(double h) {
   AddContactImpulses();
 }
 
+void ExactChain::AddImpulse(int i, const Vector3d& arm, const Vector3d& impulse) {
+  const Vector3d dv = minv_[i] * impulse;
+  rhs_[ImpulseRow(i)] += dv;
+  rhs_[ImpulseRow(i + 1)] -= dv;
+  rhs_[SpinRow(i)] += arm.cross(impulse);
+}
+
 void ExactChain::AddContactImpulses() {
   const int n = size();
   element_impulse_.assign(n, Vector3d::Zero());
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     const int i = n - 1 - contacts_[c].element_from_b;
     if (i < 0 || i >= n) continue;
-    const Vector3d dv = minv_[i] * contact_impulse_[c];
     element_impulse_[i] += contact_impulse_[c];
-    rhs_[ImpulseRow(i)] += dv;
-    rhs_[ImpulseRow(i + 1)] -= dv;
-    rhs_[SpinRow(i)] += contact_arm_[c].cross(contact_impulse_[c]);
+    AddImpulse(i, contact_arm_[c], contact_impulse_[c]);
+  }
+}
+
+Vector3d ExactChain::ContactVelocity(std::size_t c, int i) const {
+  const Vector3d v_center =
+      free_v_[i] + minv_[i] * (sol_[ImpulseRow(i)] - sol_[ImpulseRow(i + 1)] + element_impulse_[i]);
+  return v_center + sol_[SpinRow(i)].cross(contact_arm_[c]);
+}
+
+bool ExactChain::SelectBlock(double h) {
+  // The block: contacts that push now or would after the gradient step. The elements' mobility
+  // can be reused when it was built for every one of their elements (at any points on them).
+  const int n = size();
+  block_now_.clear();
+  block_index_.clear();
+  block_deep_ = false;
+  bool reuse = block_h_ == h && block_elements_ == n;
+  std::size_t k = 0;
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    if (contact_impulse_[c].squaredNorm() == 0.0 && contact_next_[c].squaredNorm() == 0.0) continue;
+    block_deep_ = block_deep_ || contact_gap_[c] < -kBlockDepth;
+    block_now_.push_back(static_cast<int>(c));
+    const int from_b = contacts_[c].element_from_b;
+    while (k < block_from_b_.size() && block_from_b_[k] < from_b) ++k;
+    const bool found = k < block_from_b_.size() && block_from_b_[k] == from_b;
+    block_index_.push_back(found ? static_cast<int>(k) : -1);
+    reuse = reuse && found;
+  }
+  return reuse;
+}
+
+void ExactChain::BuildBlock(double h) {
+  // Column 6q + k of the mobility: the velocity and angular velocity of every element of the
+  // block for a unit impulse (k < 3) or angular impulse (k >= 3) on its element q, one re-solve
+  // each.
+  const int n = size();
+  block_from_b_.clear();
+  for (const int c : block_now_) {
+    const int from_b = contacts_[c].element_from_b;
+    if (block_from_b_.empty() || block_from_b_.back() != from_b) block_from_b_.push_back(from_b);
+  }
+  const int e = static_cast<int>(block_from_b_.size());
+  block_mobility_.assign(static_cast<std::size_t>(36 * e * e), 0.0);
+  for (int q = 0; q < e; ++q) {
+    const int at = n - 1 - block_from_b_[q];
+    for (int k = 0; k < 6; ++k) {
+      const Vector3d unit = Vector3d::Unit(k % 3);
+      std::fill(rhs_.begin(), rhs_.end(), Vector3d::Zero());
+      if (k < 3) {
+        AddImpulse(at, Vector3d::Zero(), unit);
+      } else {
+        rhs_[SpinRow(at)] += unit;
+      }
+      Solve();
+      BackSubstitute();
+      ++contact_solves_;
+      double* column = block_mobility_.data() + static_cast<std::ptrdiff_t>(6 * e) * (6 * q + k);
+      for (int p = 0; p < e; ++p) {
+        const int i = n - 1 - block_from_b_[p];
+        const Vector3d own = i == at && k < 3 ? unit : Vector3d::Zero();
+        const Vector3d v = minv_[i] * (sol_[ImpulseRow(i)] - sol_[ImpulseRow(i + 1)] + own);
+        const Vector3d& w = sol_[SpinRow(i)];
+        for (int r = 0; r < 3; ++r) {
+          column[6 * p + r] = v[r];
+          column[6 * p + 3 + r] = w[r];
+        }
+      }
+    }
+  }
+  for (std::size_t j = 0; j < block_now_.size(); ++j) {
+    const int from_b = contacts_[block_now_[j]].element_from_b;
+    block_index_[j] =
+        static_cast<int>(std::lower_bound(block_from_b_.begin(), block_from_b_.end(), from_b) -
+                         block_from_b_.begin());
+  }
+  block_h_ = h;
+  block_elements_ = n;
+}
+
+bool ExactChain::BlockStep(double h, double friction, bool reuse) {
+  const int n = size();
+  const int m = static_cast<int>(block_now_.size());
+  BlockVector error(3 * m);
+  BlockVector impulse(3 * m);
+  block_normals_.resize(block_now_.size());
+  for (int j = 0; j < m; ++j) {
+    const int c = block_now_[j];
+    const int i = n - 1 - contacts_[c].element_from_b;
+    const Vector3d& normal = contacts_[c].n_W;
+    error.segment<3>(3 * j) = ContactVelocity(c, i) - contact_target_[c] * normal;
+    impulse.segment<3>(3 * j) = contact_impulse_[c];
+    block_normals_[j] = normal;
+  }
+  if (!reuse) BuildBlock(h);
+  if (!reuse || block_w_contacts_ != block_now_) {
+    AssembleBlock();
+    block_w_contacts_ = block_now_;
+  }
+  const Eigen::Map<const Eigen::MatrixXd> w(block_w_.data(), 3 * m, 3 * m);
+  const BlockVector free_error = error - w * impulse;
+  if (!SolveCoulombBlock(
+          w, free_error, block_normals_, friction, 0.1 * kContactVelocityTolerance, &impulse)) {
+    return false;
+  }
+  for (int j = 0; j < m; ++j) contact_impulse_[block_now_[j]] = impulse.segment<3>(3 * j);
+  return true;
+}
+
+void ExactChain::AssembleBlock() {
+  // W's block (c, j) = [I, -[r_c]x] M(element of c, element of j) [I; [r_j]x].
+  const int m = static_cast<int>(block_now_.size());
+  const int e = static_cast<int>(block_from_b_.size());
+  const Eigen::Map<const Eigen::MatrixXd> mobility(block_mobility_.data(), 6 * e, 6 * e);
+  block_w_.resize(static_cast<std::size_t>(9 * m * m));
+  Eigen::Map<Eigen::MatrixXd> w(block_w_.data(), 3 * m, 3 * m);
+  for (int j = 0; j < m; ++j) {
+    Eigen::Matrix<double, 6, 3> from;
+    from.topRows<3>().setIdentity();
+    from.bottomRows<3>() = Skew(contact_arm_[block_now_[j]]);
+    for (int c = 0; c < m; ++c) {
+      Eigen::Matrix<double, 3, 6> to;
+      to.leftCols<3>().setIdentity();
+      to.rightCols<3>() = -Skew(contact_arm_[block_now_[c]]);
+      w.block<3, 3>(3 * c, 3 * j) =
+          to * mobility.block<6, 6>(6 * block_index_[c], 6 * block_index_[j]) * from;
+    }
   }
 }
 
@@ -651,20 +796,21 @@ void ExactChain::SolveContacts(double h, double friction) {
   // restarted whenever the step turns against the last one), each followed by an exact re-solve
   // of the chain with the same factorisation: the joints hold exactly whatever the contacts do.
   // The step on each impulse is one over its mobility bound, which bounds the contacts' coupled
-  // mobility too. They stop once no contact's velocity would change by more than
-  // kContactVelocityTolerance, keeping the impulses the chain was solved with.
+  // mobility too. A few contacts the gradient does not settle quickly are solved together
+  // through their Delassus matrix W instead (kept across Steps while the contacts stay the
+  // same), for as long as each such step cuts the velocity change by kBlockContraction. They
+  // stop once no contact's velocity would change by more than kContactVelocityTolerance,
+  // keeping the impulses the chain was solved with.
   active_contacts_ = 0;
   if (live_contacts_ == 0) return;
   const int n = size();
-  auto point_velocity = [&](std::size_t c, int i) -> Vector3d {
-    const Vector3d v_center =
-        free_v_[i] +
-        minv_[i] * (sol_[ImpulseRow(i)] - sol_[ImpulseRow(i + 1)] + element_impulse_[i]);
-    return v_center + sol_[SpinRow(i)].cross(contact_arm_[c]);
-  };
   contact_next_.resize(contacts_.size());
   contact_previous_ = contact_impulse_;
-  double theta = 1.0;  // Momentum sequence.
+  bool block_allowed = live_contacts_ == static_cast<int>(contacts_.size());
+  int block_builds = 0;  // Mobility built during this solve.
+  block_w_contacts_.clear();
+  double block_change = -1.0;  // Change before the last block step; negative: none.
+  double theta = 1.0;          // Momentum sequence.
   for (int iteration = 0; iteration < kContactIterations; ++iteration) {
     double change = 0.0;   // Largest velocity change the update would make [m/s].
     double turning = 0.0;  // Gradient along the last step: positive when it overshot.
@@ -674,7 +820,7 @@ void ExactChain::SolveContacts(double h, double friction) {
       if (i < 0 || i >= n) continue;
       const double mobility = contact_mobility_[c];
       const Vector3d& normal = contacts_[c].n_W;
-      const Vector3d error = point_velocity(c, i) - contact_target_[c] * normal;  // [m/s]
+      const Vector3d error = ContactVelocity(c, i) - contact_target_[c] * normal;  // [m/s]
       const Vector3d& impulse = contact_impulse_[c];
       contact_next_[c] = FrictionDisc(impulse - error / mobility, normal, friction);
       change = std::max(change, (contact_next_[c] - impulse).norm() * mobility);
@@ -685,15 +831,37 @@ void ExactChain::SolveContacts(double h, double friction) {
     if (iteration + 1 == kContactIterations && change > kContactSettledVelocity) {
       contacts_settled_ = false;
     }
-    if (turning > 0.0) theta = 1.0;
-    const double theta_next = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * theta * theta));
-    const double momentum = (theta - 1.0) / theta_next;
-    theta = theta_next;
-    for (std::size_t c = 0; c < contacts_.size(); ++c) {
-      const Vector3d& next = contact_next_[c];
-      contact_impulse_[c] =
-          FrictionDisc(next + momentum * (next - contact_previous_[c]), contacts_[c].n_W, friction);
-      contact_previous_[c] = next;
+    if (block_change >= 0.0 && change > kBlockContraction * block_change) {
+      // W no longer predicts the chain (or the block missed a contact): built afresh next.
+      block_h_ = 0.0;
+    }
+    block_change = -1.0;
+    if (block_allowed) {
+      const bool reuse = SelectBlock(h);
+      const bool fits = static_cast<int>(block_now_.size()) <= kBlockContactsMax && !block_deep_;
+      if (fits && (reuse || (iteration >= kGradientBeforeBlock && block_builds < kBlockBuilds))) {
+        if (!reuse) ++block_builds;
+        const bool ok = BlockStep(h, friction, reuse);
+        if (ok) {
+          block_change = change;
+          theta = 1.0;
+          contact_previous_ = contact_impulse_;
+        } else {
+          block_allowed = false;
+        }
+      }
+    }
+    if (block_change < 0.0) {
+      if (turning > 0.0) theta = 1.0;
+      const double theta_next = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * theta * theta));
+      const double momentum = (theta - 1.0) / theta_next;
+      theta = theta_next;
+      for (std::size_t c = 0; c < contacts_.size(); ++c) {
+        const Vector3d& next = contact_next_[c];
+        contact_impulse_[c] = FrictionDisc(
+            next + momentum * (next - contact_previous_[c]), contacts_[c].n_W, friction);
+        contact_previous_[c] = next;
+      }
     }
     rhs_ = rhs_base_;
     AddContactImpulses();
@@ -706,7 +874,7 @@ void ExactChain::SolveContacts(double h, double friction) {
     contact_force_[c] = contact_impulse_[c] / h;
     const int i = n - 1 - contacts_[c].element_from_b;
     if (i < 0 || i >= n) continue;
-    contact_gap_[c] += h * contacts_[c].n_W.dot(point_velocity(c, i));
+    contact_gap_[c] += h * contacts_[c].n_W.dot(ContactVelocity(c, i));
     if (contact_impulse_[c].squaredNorm() > 0.0) ++active_contacts_;
   }
 }

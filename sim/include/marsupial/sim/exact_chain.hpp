@@ -161,7 +161,14 @@ class ExactChain {
   void BackSubstitute();
   void WarmStart(const std::vector<ChainContact>& contacts);
   void PrepareContacts(double h);
+  void AddImpulse(int i, const Eigen::Vector3d& arm, const Eigen::Vector3d& impulse);
   void AddContactImpulses();
+  // Velocity of contact c's point on element i after the last solve [m/s].
+  Eigen::Vector3d ContactVelocity(std::size_t c, int i) const;
+  bool SelectBlock(double h);
+  void BuildBlock(double h);
+  bool BlockStep(double h, double friction, bool reuse);
+  void AssembleBlock();
   void SolveContacts(double h, double friction);
   void UpdateInertia(int i);
   void Project();
@@ -213,6 +220,21 @@ class ExactChain {
   // squeezed between opposite faces, would otherwise carry growing impulses on).
   bool contacts_settled_ = true;
   bool last_contacts_settled_ = false;
+  // The mobility of a few elements (column-major, six rows and columns per element: velocity
+  // and angular velocity for impulse and angular impulse), those elements counted from end B,
+  // and the sub-step and chain size it was built for; the contacts of the present block step,
+  // each one's element in block_from_b_, their normals, and whether one is deep inside.
+  std::vector<double> block_mobility_;
+  std::vector<int> block_from_b_;
+  std::vector<int> block_now_, block_index_;
+  std::vector<Eigen::Vector3d> block_normals_;
+  bool block_deep_ = false;
+  // The present block's Delassus matrix (column-major, three rows and columns per contact) and
+  // the contacts it was assembled for.
+  std::vector<double> block_w_;
+  std::vector<int> block_w_contacts_;
+  double block_h_ = 0.0;
+  int block_elements_ = 0;
   int active_contacts_ = 0;
   int contact_solves_ = 0;    // Re-solves of the current Step.
   double stable_step_ = 0.0;  // StableStep of the present state [s].

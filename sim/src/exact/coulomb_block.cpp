@@ -1,0 +1,251 @@
+#include "coulomb_block.hpp"
+
+#include <array>
+#include <cmath>
+#include <utility>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+namespace marsupial::sim {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+constexpr int kNewtonIterations = 12;
+constexpr int kNewtonPerState = 3;
+// A pivot below this fraction of the largest entry makes the Newton system singular.
+constexpr double kSingular = 0.0;
+// A sliding contact's tangential impulse within this fraction of its cone's radius is settled.
+constexpr double kSlideTolerance = 1e-9;
+
+enum class State { kApart, kStick, kSlide };
+
+// Two unit vectors across `n`.
+void Tangents(const Vector3d& n, Vector3d* t1, Vector3d* t2) {
+  const Vector3d helper = std::abs(n.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY();
+  *t1 = n.cross(helper).normalized();
+  *t2 = n.cross(*t1);
+}
+
+State StateOf(const Vector3d& impulse, const Vector3d& normal, double friction) {
+  const double pressing = normal.dot(impulse);
+  if (pressing <= 0.0) return State::kApart;
+  const double tangent = (impulse - pressing * normal).norm();
+  if (friction > 0.0 && tangent < friction * pressing * (1.0 - 1e-9)) return State::kStick;
+  return State::kSlide;
+}
+
+// Solves a x = b into b by Gaussian elimination with partial pivoting (a is overwritten); false
+// when a pivot is below kSingular of the largest entry.
+bool SolveInPlace(BlockMatrix* a_in, BlockVector* b_in) {
+  BlockMatrix& a = *a_in;
+  BlockVector& b = *b_in;
+  const int n = static_cast<int>(a.rows());
+  const double floor = kSingular * a.cwiseAbs().maxCoeff();
+  for (int k = 0; k < n; ++k) {
+    int pivot = k;
+    for (int i = k + 1; i < n; ++i) {
+      if (std::abs(a(i, k)) > std::abs(a(pivot, k))) pivot = i;
+    }
+    if (!(std::abs(a(pivot, k)) > floor)) return false;
+    if (pivot != k) {
+      a.row(pivot).swap(a.row(k));
+      std::swap(b(pivot), b(k));
+    }
+    const int rest = n - k - 1;
+    a.col(k).tail(rest) /= a(k, k);
+    a.bottomRightCorner(rest, rest).noalias() -= a.col(k).tail(rest) * a.row(k).tail(rest);
+    b.tail(rest) -= b(k) * a.col(k).tail(rest);
+  }
+  for (int k = n - 1; k >= 0; --k) {
+    double sum = b(k);
+    for (int j = k + 1; j < n; ++j) sum -= a(k, j) * b(j);
+    b(k) = sum / a(k, k);
+  }
+  return b.allFinite();
+}
+
+// One Newton step on the contacts' equations for their states: impulse zero when apart, no
+// velocity error when sticking, and when sliding no normal error and a tangential impulse of
+// friction times the normal one against the slip. False when the system is singular.
+bool NewtonStep(const BlockMatrix& w,
+                const BlockVector& e,
+                const std::vector<Vector3d>& normals,
+                double friction,
+                double tolerance,
+                const std::array<State, kBlockContactsMax>& states,
+                BlockVector* impulse) {
+  const int m = static_cast<int>(normals.size());
+  const BlockVector u = e + w * *impulse;
+  BlockMatrix jacobian = BlockMatrix::Zero(3 * m, 3 * m);
+  BlockVector f(3 * m);
+  for (int c = 0; c < m; ++c) {
+    const int r = 3 * c;
+    const Vector3d& n = normals[c];
+    const Vector3d lambda = impulse->segment<3>(r);
+    const Vector3d error = u.segment<3>(r);
+    if (states[c] == State::kApart) {
+      jacobian.block<3, 3>(r, r).setIdentity();
+      f.segment<3>(r) = lambda;
+      continue;
+    }
+    if (states[c] == State::kStick) {
+      jacobian.middleRows(r, 3) = w.middleRows(r, 3);
+      f.segment<3>(r) = error;
+      continue;
+    }
+    jacobian.row(r) = n.transpose() * w.middleRows(r, 3);
+    f(r) = n.dot(error);
+    Vector3d t1;
+    Vector3d t2;
+    Tangents(n, &t1, &t2);
+    const Matrix3d across = Matrix3d::Identity() - n * n.transpose();
+    const Vector3d slip = across * error;
+    const double speed = slip.norm();
+    const double pressing = n.dot(lambda);
+    if (friction == 0.0) {
+      jacobian.block<1, 3>(r + 1, r) = t1.transpose();
+      jacobian.block<1, 3>(r + 2, r) = t2.transpose();
+      f(r + 1) = t1.dot(lambda);
+      f(r + 2) = t2.dot(lambda);
+      continue;
+    }
+    if (speed <= tolerance) {
+      // No slip to turn against: the tangential impulse keeps its direction on the cone.
+      const Vector3d tangent = across * lambda;
+      const Vector3d d = tangent.norm() > 0.0 ? Vector3d(tangent.normalized()) : t1;
+      const Vector3d residual = tangent - friction * pressing * d;
+      const Matrix3d own = across - friction * d * n.transpose();
+      for (int k = 0; k < 2; ++k) {
+        const Vector3d& t = k == 0 ? t1 : t2;
+        jacobian.block<1, 3>(r + 1 + k, r) = t.transpose() * own;
+        f(r + 1 + k) = t.dot(residual);
+      }
+      continue;
+    }
+    // F_t = P lambda + friction * pressing * slip / |slip| on the tangent plane.
+    const Vector3d s = slip / speed;
+    const Vector3d residual = across * lambda + friction * pressing * s;
+    const Matrix3d own = across + friction * s * n.transpose();
+    const Matrix3d turn = friction * pressing / speed * (across - s * s.transpose());
+    const BlockMatrix rows = turn.lazyProduct(w.middleRows(r, 3));
+    for (int k = 0; k < 2; ++k) {
+      const Vector3d& t = k == 0 ? t1 : t2;
+      jacobian.row(r + 1 + k) = t.transpose() * rows;
+      jacobian.block<1, 3>(r + 1 + k, r) += t.transpose() * own;
+      f(r + 1 + k) = t.dot(residual);
+    }
+  }
+  if (!SolveInPlace(&jacobian, &f)) return false;
+  *impulse -= f;
+  return true;
+}
+
+// Largest tangential impulse error of the sliding contacts, over their cones' radii.
+double SlideResidual(const BlockVector& impulse,
+                     const BlockVector& u,
+                     const std::vector<Vector3d>& normals,
+                     double friction,
+                     double tolerance,
+                     const std::array<State, kBlockContactsMax>& states) {
+  double largest = 0.0;
+  for (std::size_t c = 0; c < normals.size(); ++c) {
+    if (states[c] != State::kSlide || friction == 0.0) continue;
+    const int r = 3 * static_cast<int>(c);
+    const Vector3d& n = normals[c];
+    const Vector3d lambda = impulse.segment<3>(r);
+    const Vector3d error = u.segment<3>(r);
+    const Vector3d slip = error - n.dot(error) * n;
+    const double pressing = n.dot(lambda);
+    const double speed = slip.norm();
+    if (pressing <= 0.0) continue;
+    const Vector3d tangent = lambda - pressing * n;
+    const Vector3d residual = speed > tolerance
+                                  ? Vector3d(tangent + friction * pressing * slip / speed)
+                                  : Vector3d(tangent - friction * pressing * tangent.normalized());
+    largest = std::max(largest, residual.norm() / (friction * pressing));
+  }
+  return largest;
+}
+
+// Moves each contact to the state its impulse and velocity error call for; true if any moved.
+bool UpdateStates(const BlockVector& impulse,
+                  const BlockVector& u,
+                  const std::vector<Vector3d>& normals,
+                  double friction,
+                  double tolerance,
+                  std::array<State, kBlockContactsMax>* states) {
+  // Of the pressed contacts that pull, only the one pulling hardest is let go at a time.
+  bool changed = false;
+  int release = -1;
+  double pull = 0.0;
+  for (std::size_t c = 0; c < normals.size(); ++c) {
+    State& state = (*states)[c];
+    const int r = 3 * static_cast<int>(c);
+    const Vector3d& n = normals[c];
+    const Vector3d lambda = impulse.segment<3>(r);
+    const Vector3d error = u.segment<3>(r);
+    const double pressing = n.dot(lambda);
+    const Vector3d tangent = lambda - pressing * n;
+    const Vector3d slip = error - n.dot(error) * n;
+    State next = state;
+    if (state == State::kApart) {
+      if (n.dot(error) < -tolerance) {
+        next = friction == 0.0 || slip.norm() > tolerance ? State::kSlide : State::kStick;
+      }
+    } else if (pressing < 0.0) {
+      if (pressing < pull) {
+        pull = pressing;
+        release = static_cast<int>(c);
+      }
+    } else if (state == State::kStick) {
+      if (tangent.norm() > friction * pressing * (1.0 + 1e-9)) next = State::kSlide;
+    } else if (friction > 0.0 && slip.norm() > tolerance && slip.dot(tangent) > 0.0) {
+      next = State::kStick;
+    }
+    changed = changed || next != state;
+    state = next;
+  }
+  if (release >= 0) (*states)[release] = State::kApart;
+  return changed || release >= 0;
+}
+
+}  // namespace
+
+bool SolveCoulombBlock(const BlockMatrix& w,
+                       const BlockVector& e,
+                       const std::vector<Vector3d>& normals,
+                       double friction,
+                       double tolerance,
+                       BlockVector* impulse) {
+  const int m = static_cast<int>(normals.size());
+  if (m > kBlockContactsMax) return false;
+  std::array<State, kBlockContactsMax> states{};
+  // Each contact starts in the state of the impulse that would clear its own error alone.
+  const BlockVector u0 = e + w * *impulse;
+  for (int c = 0; c < m; ++c) {
+    const Eigen::Matrix3d own = w.block<3, 3>(3 * c, 3 * c);
+    const Vector3d alone =
+        impulse->segment<3>(3 * c) - own.partialPivLu().solve(Vector3d(u0.segment<3>(3 * c)));
+    states[c] = StateOf(alone, normals[c], friction);
+  }
+  int same_states = 0;
+  for (int iteration = 0; iteration < kNewtonIterations; ++iteration) {
+    if (!NewtonStep(w, e, normals, friction, tolerance, states, impulse)) return false;
+    const BlockVector u = e + w * *impulse;
+    // The states are judged once the Newton iterations for them have converged, or have had
+    // kNewtonPerState.
+    const bool converged =
+        SlideResidual(*impulse, u, normals, friction, tolerance, states) <= kSlideTolerance;
+    if (!converged && ++same_states < kNewtonPerState) continue;
+    same_states = 0;
+    if (!UpdateStates(*impulse, u, normals, friction, tolerance, &states) && converged) {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace marsupial::sim
