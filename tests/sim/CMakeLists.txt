@@ -19,7 +19,7 @@ marsupial_test(sim_contact_geometry_test
 target_include_directories(sim_contact_geometry_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 
 marsupial_test(sim_exact_tether_test
-  SOURCES exact_tether_test.cpp chain_contacts_test.cpp
+  SOURCES exact_tether_test.cpp chain_contacts_test.cpp coulomb_block_test.cpp
   DEPS marsupial::sim
   LABEL unit)
 target_include_directories(sim_exact_tether_test

@@ -13,14 +13,14 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-constexpr int kNewtonIterations = 12;
+constexpr int kNewtonIterations = 24;
 constexpr int kNewtonPerState = 3;
 // A pivot below this fraction of the largest entry makes the Newton system singular.
 constexpr double kSingular = 0.0;
 // A sliding contact's tangential impulse within this fraction of its cone's radius is settled.
 constexpr double kSlideTolerance = 1e-9;
 
-enum class State { kApart, kStick, kSlide };
+using State = CoulombState;
 
 // Two unit vectors across `n`.
 void Tangents(const Vector3d& n, Vector3d* t1, Vector3d* t2) {
@@ -75,7 +75,7 @@ bool NewtonStep(const BlockMatrix& w,
                 const std::vector<Vector3d>& normals,
                 double friction,
                 double tolerance,
-                const std::array<State, kBlockContactsMax>& states,
+                const CoulombStates& states,
                 BlockVector* impulse) {
   const int m = static_cast<int>(normals.size());
   const BlockVector u = e + w * *impulse;
@@ -149,7 +149,7 @@ double SlideResidual(const BlockVector& impulse,
                      const std::vector<Vector3d>& normals,
                      double friction,
                      double tolerance,
-                     const std::array<State, kBlockContactsMax>& states) {
+                     const CoulombStates& states) {
   double largest = 0.0;
   for (std::size_t c = 0; c < normals.size(); ++c) {
     if (states[c] != State::kSlide || friction == 0.0) continue;
@@ -176,7 +176,7 @@ bool UpdateStates(const BlockVector& impulse,
                   const std::vector<Vector3d>& normals,
                   double friction,
                   double tolerance,
-                  std::array<State, kBlockContactsMax>* states) {
+                  CoulombStates* states) {
   // Of the pressed contacts that pull, only the one pulling hardest is let go at a time.
   bool changed = false;
   int release = -1;
@@ -219,13 +219,17 @@ bool SolveCoulombBlock(const BlockMatrix& w,
                        const std::vector<Vector3d>& normals,
                        double friction,
                        double tolerance,
-                       BlockVector* impulse) {
+                       BlockVector* impulse,
+                       CoulombStates* states_in_out) {
   const int m = static_cast<int>(normals.size());
   if (m > kBlockContactsMax) return false;
-  std::array<State, kBlockContactsMax> states{};
-  // Each contact starts in the state of the impulse that would clear its own error alone.
+  if (m == 0) return true;
+  CoulombStates& states = *states_in_out;
+  // A contact of unknown state starts in that of the impulse that would clear its own error
+  // alone.
   const BlockVector u0 = e + w * *impulse;
   for (int c = 0; c < m; ++c) {
+    if (states[c] != State::kUnknown) continue;
     const Eigen::Matrix3d own = w.block<3, 3>(3 * c, 3 * c);
     const Vector3d alone =
         impulse->segment<3>(3 * c) - own.partialPivLu().solve(Vector3d(u0.segment<3>(3 * c)));

@@ -672,17 +672,19 @@ Vector3d ExactChain::ContactVelocity(std::size_t c, int i) const {
 }
 
 bool ExactChain::SelectBlock(double h) {
-  // The block: contacts that push now or would after the gradient step. The elements' mobility
-  // can be reused when it was built for every one of their elements (at any points on them).
+  // The block: contacts that push now or would after the gradient step, if they are few voxel
+  // contacts none of them deep inside (ground contacts, one per joint along one normal, settle
+  // within a few gradient iterations). The elements' mobility can be reused when it was built
+  // for every one of their elements (at any points on them).
   const int n = size();
   block_now_.clear();
   block_index_.clear();
-  block_deep_ = false;
+  bool apart = false;  // A contact the block does not take.
   bool reuse = block_h_ == h && block_elements_ == n;
   std::size_t k = 0;
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     if (contact_impulse_[c].squaredNorm() == 0.0 && contact_next_[c].squaredNorm() == 0.0) continue;
-    block_deep_ = block_deep_ || contact_gap_[c] < -kBlockDepth;
+    apart = apart || contacts_[c].ground || contact_gap_[c] < -kBlockDepth;
     block_now_.push_back(static_cast<int>(c));
     const int from_b = contacts_[c].element_from_b;
     while (k < block_from_b_.size() && block_from_b_[k] < from_b) ++k;
@@ -690,6 +692,7 @@ bool ExactChain::SelectBlock(double h) {
     block_index_.push_back(found ? static_cast<int>(k) : -1);
     reuse = reuse && found;
   }
+  block_fits_ = !apart && static_cast<int>(block_now_.size()) <= kBlockContactsMax;
   return reuse;
 }
 
@@ -761,12 +764,30 @@ bool ExactChain::BlockStep(double h, double friction, bool reuse) {
     block_w_contacts_ = block_now_;
   }
   const Eigen::Map<const Eigen::MatrixXd> w(block_w_.data(), 3 * m, 3 * m);
-  const BlockVector free_error = error - w * impulse;
-  if (!SolveCoulombBlock(
-          w, free_error, block_normals_, friction, 0.1 * kContactVelocityTolerance, &impulse)) {
-    return false;
+  // Each contact starts in the state found last for one of the same element and direction.
+  CoulombStates states;
+  states.fill(CoulombState::kUnknown);
+  for (int j = 0; j < m; ++j) {
+    const ChainContact& now = contacts_[block_now_[j]];
+    for (std::size_t k = 0; k < block_last_.size(); ++k) {
+      if (block_last_[k].element_from_b == now.element_from_b &&
+          block_last_[k].n_W.dot(now.n_W) >= kSameContactDirection) {
+        states[j] = static_cast<CoulombState>(block_last_state_[k]);
+        break;
+      }
+    }
   }
-  for (int j = 0; j < m; ++j) contact_impulse_[block_now_[j]] = impulse.segment<3>(3 * j);
+  const BlockVector free_error = error - w * impulse;
+  const bool settled = SolveCoulombBlock(
+      w, free_error, block_normals_, friction, 0.1 * kContactVelocityTolerance, &impulse, &states);
+  if (!settled) return false;
+  block_last_.resize(block_now_.size());
+  block_last_state_.resize(block_now_.size());
+  for (int j = 0; j < m; ++j) {
+    contact_impulse_[block_now_[j]] = impulse.segment<3>(3 * j);
+    block_last_[j] = contacts_[block_now_[j]];
+    block_last_state_[j] = static_cast<signed char>(states[j]);
+  }
   return true;
 }
 
@@ -838,8 +859,8 @@ void ExactChain::SolveContacts(double h, double friction) {
     block_change = -1.0;
     if (block_allowed) {
       const bool reuse = SelectBlock(h);
-      const bool fits = static_cast<int>(block_now_.size()) <= kBlockContactsMax && !block_deep_;
-      if (fits && (reuse || (iteration >= kGradientBeforeBlock && block_builds < kBlockBuilds))) {
+      if (block_fits_ &&
+          (reuse || (iteration >= kGradientBeforeBlock && block_builds < kBlockBuilds))) {
         if (!reuse) ++block_builds;
         const bool ok = BlockStep(h, friction, reuse);
         if (ok) {

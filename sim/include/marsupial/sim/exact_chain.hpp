@@ -223,16 +223,19 @@ class ExactChain {
   // The mobility of a few elements (column-major, six rows and columns per element: velocity
   // and angular velocity for impulse and angular impulse), those elements counted from end B,
   // and the sub-step and chain size it was built for; the contacts of the present block step,
-  // each one's element in block_from_b_, their normals, and whether one is deep inside.
+  // each one's element in block_from_b_, their normals, and whether the block may take them.
   std::vector<double> block_mobility_;
   std::vector<int> block_from_b_;
   std::vector<int> block_now_, block_index_;
   std::vector<Eigen::Vector3d> block_normals_;
-  bool block_deep_ = false;
+  bool block_fits_ = false;
   // The present block's Delassus matrix (column-major, three rows and columns per contact) and
   // the contacts it was assembled for.
   std::vector<double> block_w_;
   std::vector<int> block_w_contacts_;
+  // The contacts of the last block step and the state (CoulombState) each was found in.
+  std::vector<ChainContact> block_last_;
+  std::vector<signed char> block_last_state_;
   double block_h_ = 0.0;
   int block_elements_ = 0;
   int active_contacts_ = 0;
