@@ -9,6 +9,7 @@ marsupial_module(sim
     src/contact_geometry.cpp
     src/controllers.cpp
     src/exact/chain_contacts.cpp
+    src/exact/contact_block_step.cpp
     src/exact/coulomb_block.cpp
     src/exact/exact_chain.cpp
     src/exact/exact_tether.cpp

@@ -11,7 +11,7 @@
 
 #include "marsupial/mission/input_error.hpp"
 
-#include "coulomb_block.hpp"
+#include "chain_rows.hpp"
 
 namespace marsupial::sim {
 namespace {
@@ -28,9 +28,7 @@ constexpr int kMaxProjections = 8;
 // whatever the angle once it is shorter than this fraction of the merge length.
 constexpr double kMergeAlignment = 0.999;
 constexpr double kMergeFraction = 0.2;
-// Contact iterations stop once no contact's velocity changes by more than this [m/s], or after
-// this many re-solves.
-constexpr double kContactVelocityTolerance = 1e-5;
+// Contact iterations stop after this many re-solves (or at kContactVelocityTolerance).
 constexpr int kContactIterations = 30;
 // A solve stopped by kContactIterations with a velocity change above this left an unsettled
 // (possibly infeasible) set [m/s].
@@ -40,8 +38,6 @@ constexpr double kContactSettledVelocity = 1e-3;
 constexpr int kGradientBeforeBlock = 4;
 constexpr double kBlockContraction = 0.25;
 constexpr int kBlockBuilds = 2;  // At most, per solve.
-// Contacts deeper than this are pushed out by the gradient alone [m].
-constexpr double kBlockDepth = 0.002;
 
 // Transverse and axial inertia of a capsule of the given mass with a cylinder of `length`
 // (ODE's dMassSetCapsule scaled to the mass).
@@ -341,10 +337,6 @@ void StoreVec1(double* p, int lane, const Vec3T<double>& v) {
   p[4 + lane] = v.z;
 }
 
-// Rows of the unknowns in rhs_ and sol_: joint impulse P_j at 2j, angular velocity w_i at 2i + 1.
-std::size_t ImpulseRow(int j) { return 2 * static_cast<std::size_t>(j); }
-std::size_t SpinRow(int i) { return ImpulseRow(i) + 1; }
-
 Vec3T<double> LoadVec(const Vector3d& a) { return {a.x(), a.y(), a.z()}; }
 Vec3T<Lane2> LoadVec(const Vector3d& a, const Vector3d& b) {
   return {Lane2{a.x(), b.x()}, Lane2{a.y(), b.y()}, Lane2{a.z(), b.z()}};
@@ -385,12 +377,6 @@ void LeftBlocks(int k,
 
 // The impulse nearest to `impulse` that does not pull along `normal`, with its tangential part
 // cut to the friction disc of its normal part.
-Matrix3d Skew(const Vector3d& v) {
-  Matrix3d s;
-  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return s;
-}
-
 Vector3d FrictionDisc(const Vector3d& impulse, const Vector3d& normal, double friction) {
   const double along = impulse.dot(normal);
   const double pressing = std::max(0.0, along);
@@ -671,157 +657,17 @@ Vector3d ExactChain::ContactVelocity(std::size_t c, int i) const {
   return v_center + sol_[SpinRow(i)].cross(contact_arm_[c]);
 }
 
-bool ExactChain::SelectBlock(double h) {
-  // The block: contacts that push now or would after the gradient step, if they are few voxel
-  // contacts none of them deep inside (ground contacts, one per joint along one normal, settle
-  // within a few gradient iterations). The elements' mobility can be reused when it was built
-  // for every one of their elements (at any points on them).
-  const int n = size();
-  block_now_.clear();
-  block_index_.clear();
-  bool apart = false;  // A contact the block does not take.
-  bool reuse = block_h_ == h && block_elements_ == n;
-  std::size_t k = 0;
-  for (std::size_t c = 0; c < contacts_.size(); ++c) {
-    if (contact_impulse_[c].squaredNorm() == 0.0 && contact_next_[c].squaredNorm() == 0.0) continue;
-    apart = apart || contacts_[c].ground || contact_gap_[c] < -kBlockDepth;
-    block_now_.push_back(static_cast<int>(c));
-    const int from_b = contacts_[c].element_from_b;
-    while (k < block_from_b_.size() && block_from_b_[k] < from_b) ++k;
-    const bool found = k < block_from_b_.size() && block_from_b_[k] == from_b;
-    block_index_.push_back(found ? static_cast<int>(k) : -1);
-    reuse = reuse && found;
-  }
-  block_fits_ = !apart && static_cast<int>(block_now_.size()) <= kBlockContactsMax;
-  return reuse;
-}
-
-void ExactChain::BuildBlock(double h) {
-  // Column 6q + k of the mobility: the velocity and angular velocity of every element of the
-  // block for a unit impulse (k < 3) or angular impulse (k >= 3) on its element q, one re-solve
-  // each.
-  const int n = size();
-  block_from_b_.clear();
-  for (const int c : block_now_) {
-    const int from_b = contacts_[c].element_from_b;
-    if (block_from_b_.empty() || block_from_b_.back() != from_b) block_from_b_.push_back(from_b);
-  }
-  const int e = static_cast<int>(block_from_b_.size());
-  block_mobility_.assign(static_cast<std::size_t>(36 * e * e), 0.0);
-  for (int q = 0; q < e; ++q) {
-    const int at = n - 1 - block_from_b_[q];
-    for (int k = 0; k < 6; ++k) {
-      const Vector3d unit = Vector3d::Unit(k % 3);
-      std::fill(rhs_.begin(), rhs_.end(), Vector3d::Zero());
-      if (k < 3) {
-        AddImpulse(at, Vector3d::Zero(), unit);
-      } else {
-        rhs_[SpinRow(at)] += unit;
-      }
-      Solve();
-      BackSubstitute();
-      ++contact_solves_;
-      double* column = block_mobility_.data() + static_cast<std::ptrdiff_t>(6 * e) * (6 * q + k);
-      for (int p = 0; p < e; ++p) {
-        const int i = n - 1 - block_from_b_[p];
-        const Vector3d own = i == at && k < 3 ? unit : Vector3d::Zero();
-        const Vector3d v = minv_[i] * (sol_[ImpulseRow(i)] - sol_[ImpulseRow(i + 1)] + own);
-        const Vector3d& w = sol_[SpinRow(i)];
-        for (int r = 0; r < 3; ++r) {
-          column[6 * p + r] = v[r];
-          column[6 * p + 3 + r] = w[r];
-        }
-      }
-    }
-  }
-  for (std::size_t j = 0; j < block_now_.size(); ++j) {
-    const int from_b = contacts_[block_now_[j]].element_from_b;
-    block_index_[j] =
-        static_cast<int>(std::lower_bound(block_from_b_.begin(), block_from_b_.end(), from_b) -
-                         block_from_b_.begin());
-  }
-  block_h_ = h;
-  block_elements_ = n;
-}
-
-bool ExactChain::BlockStep(double h, double friction, bool reuse) {
-  const int n = size();
-  const int m = static_cast<int>(block_now_.size());
-  BlockVector error(3 * m);
-  BlockVector impulse(3 * m);
-  block_normals_.resize(block_now_.size());
-  for (int j = 0; j < m; ++j) {
-    const int c = block_now_[j];
-    const int i = n - 1 - contacts_[c].element_from_b;
-    const Vector3d& normal = contacts_[c].n_W;
-    error.segment<3>(3 * j) = ContactVelocity(c, i) - contact_target_[c] * normal;
-    impulse.segment<3>(3 * j) = contact_impulse_[c];
-    block_normals_[j] = normal;
-  }
-  if (!reuse) BuildBlock(h);
-  if (!reuse || block_w_contacts_ != block_now_) {
-    AssembleBlock();
-    block_w_contacts_ = block_now_;
-  }
-  const Eigen::Map<const Eigen::MatrixXd> w(block_w_.data(), 3 * m, 3 * m);
-  // Each contact starts in the state found last for one of the same element and direction.
-  CoulombStates states;
-  states.fill(CoulombState::kUnknown);
-  for (int j = 0; j < m; ++j) {
-    const ChainContact& now = contacts_[block_now_[j]];
-    for (std::size_t k = 0; k < block_last_.size(); ++k) {
-      if (block_last_[k].element_from_b == now.element_from_b &&
-          block_last_[k].n_W.dot(now.n_W) >= kSameContactDirection) {
-        states[j] = static_cast<CoulombState>(block_last_state_[k]);
-        break;
-      }
-    }
-  }
-  const BlockVector free_error = error - w * impulse;
-  const bool settled = SolveCoulombBlock(
-      w, free_error, block_normals_, friction, 0.1 * kContactVelocityTolerance, &impulse, &states);
-  if (!settled) return false;
-  block_last_.resize(block_now_.size());
-  block_last_state_.resize(block_now_.size());
-  for (int j = 0; j < m; ++j) {
-    contact_impulse_[block_now_[j]] = impulse.segment<3>(3 * j);
-    block_last_[j] = contacts_[block_now_[j]];
-    block_last_state_[j] = static_cast<signed char>(states[j]);
-  }
-  return true;
-}
-
-void ExactChain::AssembleBlock() {
-  // W's block (c, j) = [I, -[r_c]x] M(element of c, element of j) [I; [r_j]x].
-  const int m = static_cast<int>(block_now_.size());
-  const int e = static_cast<int>(block_from_b_.size());
-  const Eigen::Map<const Eigen::MatrixXd> mobility(block_mobility_.data(), 6 * e, 6 * e);
-  block_w_.resize(static_cast<std::size_t>(9 * m * m));
-  Eigen::Map<Eigen::MatrixXd> w(block_w_.data(), 3 * m, 3 * m);
-  for (int j = 0; j < m; ++j) {
-    Eigen::Matrix<double, 6, 3> from;
-    from.topRows<3>().setIdentity();
-    from.bottomRows<3>() = Skew(contact_arm_[block_now_[j]]);
-    for (int c = 0; c < m; ++c) {
-      Eigen::Matrix<double, 3, 6> to;
-      to.leftCols<3>().setIdentity();
-      to.rightCols<3>() = -Skew(contact_arm_[block_now_[c]]);
-      w.block<3, 3>(3 * c, 3 * j) =
-          to * mobility.block<6, 6>(6 * block_index_[c], 6 * block_index_[j]) * from;
-    }
-  }
-}
-
 void ExactChain::SolveContacts(double h, double friction) {
   // Accelerated projected gradient iterations on the contact impulses (Nesterov's momentum,
   // restarted whenever the step turns against the last one), each followed by an exact re-solve
   // of the chain with the same factorisation: the joints hold exactly whatever the contacts do.
   // The step on each impulse is one over its mobility bound, which bounds the contacts' coupled
-  // mobility too. A few contacts the gradient does not settle quickly are solved together
-  // through their Delassus matrix W instead (kept across Steps while the contacts stay the
-  // same), for as long as each such step cuts the velocity change by kBlockContraction. They
-  // stop once no contact's velocity would change by more than kContactVelocityTolerance,
-  // keeping the impulses the chain was solved with.
+  // mobility too. A few pressed voxel contacts are solved together instead (BlockStep: an
+  // active-set Newton solve of Coulomb's law through their elements' mobility), at once when
+  // the mobility kept from earlier Steps covers their elements, else after kGradientBeforeBlock
+  // iterations; the mobility is built afresh when a block step fails to cut the velocity change
+  // by kBlockContraction. They stop once no contact's velocity would change by more than
+  // kContactVelocityTolerance, keeping the impulses the chain was solved with.
   active_contacts_ = 0;
   if (live_contacts_ == 0) return;
   const int n = size();
