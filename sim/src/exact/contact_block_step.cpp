@@ -39,7 +39,9 @@ bool ExactChain::SelectBlock(double h) {
   std::size_t k = 0;
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     if (contact_impulse_[c].squaredNorm() == 0.0 && contact_next_[c].squaredNorm() == 0.0) continue;
-    apart = apart || contacts_[c].ground || contact_gap_[c] < -kBlockDepth;
+    apart = apart || contacts_[c].ground || contact_gap_[c] < -kBlockDepth ||
+            static_cast<int>(block_now_.size()) == kBlockContactsMax;
+    if (apart) break;
     block_now_.push_back(static_cast<int>(c));
     const int from_b = contacts_[c].element_from_b;
     while (k < block_from_b_.size() && block_from_b_[k] < from_b) ++k;
@@ -47,7 +49,7 @@ bool ExactChain::SelectBlock(double h) {
     block_index_.push_back(found ? static_cast<int>(k) : -1);
     reuse = reuse && found;
   }
-  block_fits_ = !apart && static_cast<int>(block_now_.size()) <= kBlockContactsMax;
+  block_fits_ = !apart;
   return reuse;
 }
 

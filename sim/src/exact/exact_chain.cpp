@@ -703,7 +703,7 @@ void ExactChain::SolveContacts(double h, double friction) {
       block_h_ = 0.0;
     }
     block_change = -1.0;
-    if (block_allowed) {
+    if (block_allowed && (iteration >= kGradientBeforeBlock || block_h_ == h)) {
       const bool reuse = SelectBlock(h);
       if (block_fits_ &&
           (reuse || (iteration >= kGradientBeforeBlock && block_builds < kBlockBuilds))) {
