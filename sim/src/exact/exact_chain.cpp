@@ -36,7 +36,7 @@ constexpr double kContactSettledVelocity = 1e-3;
 // Gradient iterations before a few contacts are solved through a Delassus matrix built afresh,
 // and the factor by which each such step must cut the velocity change for W to be kept.
 constexpr int kGradientBeforeBlock = 4;
-constexpr double kBlockContraction = 0.25;
+constexpr double kBlockContraction = 0.1;
 constexpr int kBlockBuilds = 1;  // At most, per solve: 6 re-solves for each element.
 
 // Transverse and axial inertia of a capsule of the given mass with a cylinder of `length`
