@@ -63,7 +63,7 @@ void ExactChain::BuildBlock(double h) {
     const int from_b = contacts_[c].element_from_b;
     if (block_from_b_.empty() || block_from_b_.back() != from_b) block_from_b_.push_back(from_b);
   }
-  const int e = static_cast<int>(block_from_b_.size());
+  const auto e = static_cast<Eigen::Index>(block_from_b_.size());
   block_mobility_.assign(static_cast<std::size_t>(36 * e * e), 0.0);
   for (int q = 0; q < e; ++q) {
     const int at = n - 1 - block_from_b_[q];
@@ -103,11 +103,11 @@ void ExactChain::BuildBlock(double h) {
 
 bool ExactChain::BlockStep(double h, double friction, bool reuse) {
   const int n = size();
-  const int m = static_cast<int>(block_now_.size());
+  const auto m = static_cast<Eigen::Index>(block_now_.size());
   BlockVector error(3 * m);
   BlockVector impulse(3 * m);
   block_normals_.resize(block_now_.size());
-  for (int j = 0; j < m; ++j) {
+  for (Eigen::Index j = 0; j < m; ++j) {
     const int c = block_now_[j];
     const int i = n - 1 - contacts_[c].element_from_b;
     const Vector3d& normal = contacts_[c].n_W;
@@ -124,7 +124,7 @@ bool ExactChain::BlockStep(double h, double friction, bool reuse) {
   // Each contact starts in the state found last for one of the same element and direction.
   CoulombStates states;
   states.fill(CoulombState::kUnknown);
-  for (int j = 0; j < m; ++j) {
+  for (Eigen::Index j = 0; j < m; ++j) {
     const ChainContact& now = contacts_[block_now_[j]];
     for (std::size_t k = 0; k < block_last_.size(); ++k) {
       if (block_last_[k].element_from_b == now.element_from_b &&
@@ -140,7 +140,7 @@ bool ExactChain::BlockStep(double h, double friction, bool reuse) {
   if (!settled) return false;
   block_last_.resize(block_now_.size());
   block_last_state_.resize(block_now_.size());
-  for (int j = 0; j < m; ++j) {
+  for (Eigen::Index j = 0; j < m; ++j) {
     contact_impulse_[block_now_[j]] = impulse.segment<3>(3 * j);
     block_last_[j] = contacts_[block_now_[j]];
     block_last_state_[j] = static_cast<signed char>(states[j]);
@@ -150,21 +150,23 @@ bool ExactChain::BlockStep(double h, double friction, bool reuse) {
 
 void ExactChain::AssembleBlock() {
   // W's block (c, j) = [I, -[r_c]x] M(element of c, element of j) [I; [r_j]x].
-  const int m = static_cast<int>(block_now_.size());
-  const int e = static_cast<int>(block_from_b_.size());
+  const auto m = static_cast<Eigen::Index>(block_now_.size());
+  const auto e = static_cast<Eigen::Index>(block_from_b_.size());
   const Eigen::Map<const Eigen::MatrixXd> mobility(block_mobility_.data(), 6 * e, 6 * e);
   block_w_.resize(static_cast<std::size_t>(9 * m * m));
   Eigen::Map<Eigen::MatrixXd> w(block_w_.data(), 3 * m, 3 * m);
-  for (int j = 0; j < m; ++j) {
+  for (Eigen::Index j = 0; j < m; ++j) {
     Eigen::Matrix<double, 6, 3> from;
     from.topRows<3>().setIdentity();
     from.bottomRows<3>() = Skew(contact_arm_[block_now_[j]]);
-    for (int c = 0; c < m; ++c) {
+    for (Eigen::Index c = 0; c < m; ++c) {
       Eigen::Matrix<double, 3, 6> to;
       to.leftCols<3>().setIdentity();
       to.rightCols<3>() = -Skew(contact_arm_[block_now_[c]]);
-      w.block<3, 3>(3 * c, 3 * j) =
-          to * mobility.block<6, 6>(6 * block_index_[c], 6 * block_index_[j]) * from;
+      w.block<3, 3>(3 * c, 3 * j) = to *
+                                    mobility.block<6, 6>(Eigen::Index{6} * block_index_[c],
+                                                         Eigen::Index{6} * block_index_[j]) *
+                                    from;
     }
   }
 }

@@ -37,6 +37,15 @@ State StateOf(const Vector3d& impulse, const Vector3d& normal, double friction) 
   return State::kSlide;
 }
 
+// The block's data as SolveCoulombBlock takes it.
+struct Problem {
+  const BlockMatrix& w;
+  const BlockVector& e;
+  const std::vector<Vector3d>& normals;
+  double friction;
+  double tolerance;  // [m/s]
+};
+
 // Solves a x = b into b by Gaussian elimination with partial pivoting (a is overwritten); false
 // when a pivot is below kSingular of the largest entry.
 bool SolveInPlace(BlockMatrix* a_in, BlockVector* b_in) {
@@ -70,19 +79,14 @@ bool SolveInPlace(BlockMatrix* a_in, BlockVector* b_in) {
 // One Newton step on the contacts' equations for their states: impulse zero when apart, no
 // velocity error when sticking, and when sliding no normal error and a tangential impulse of
 // friction times the normal one against the slip. False when the system is singular.
-bool NewtonStep(const BlockMatrix& w,
-                const BlockVector& e,
-                const std::vector<Vector3d>& normals,
-                double friction,
-                double tolerance,
-                const CoulombStates& states,
-                BlockVector* impulse) {
-  const int m = static_cast<int>(normals.size());
+bool NewtonStep(const Problem& problem, const CoulombStates& states, BlockVector* impulse) {
+  const auto& [w, e, normals, friction, tolerance] = problem;
+  const auto m = static_cast<Eigen::Index>(normals.size());
   const BlockVector u = e + w * *impulse;
   BlockMatrix jacobian = BlockMatrix::Zero(3 * m, 3 * m);
   BlockVector f(3 * m);
-  for (int c = 0; c < m; ++c) {
-    const int r = 3 * c;
+  for (Eigen::Index c = 0; c < m; ++c) {
+    const Eigen::Index r = 3 * c;
     const Vector3d& n = normals[c];
     const Vector3d lambda = impulse->segment<3>(r);
     const Vector3d error = u.segment<3>(r);
@@ -144,12 +148,11 @@ bool NewtonStep(const BlockMatrix& w,
 }
 
 // Largest tangential impulse error of the sliding contacts, over their cones' radii.
-double SlideResidual(const BlockVector& impulse,
+double SlideResidual(const Problem& problem,
+                     const BlockVector& impulse,
                      const BlockVector& u,
-                     const std::vector<Vector3d>& normals,
-                     double friction,
-                     double tolerance,
                      const CoulombStates& states) {
+  const auto& [w, e, normals, friction, tolerance] = problem;
   double largest = 0.0;
   for (std::size_t c = 0; c < normals.size(); ++c) {
     if (states[c] != State::kSlide || friction == 0.0) continue;
@@ -171,12 +174,11 @@ double SlideResidual(const BlockVector& impulse,
 }
 
 // Moves each contact to the state its impulse and velocity error call for; true if any moved.
-bool UpdateStates(const BlockVector& impulse,
+bool UpdateStates(const Problem& problem,
+                  const BlockVector& impulse,
                   const BlockVector& u,
-                  const std::vector<Vector3d>& normals,
-                  double friction,
-                  double tolerance,
                   CoulombStates* states) {
+  const auto& [w, e, normals, friction, tolerance] = problem;
   // Of the pressed contacts that pull, only the one pulling hardest is let go at a time.
   bool changed = false;
   int release = -1;
@@ -221,14 +223,15 @@ bool SolveCoulombBlock(const BlockMatrix& w,
                        double tolerance,
                        BlockVector* impulse,
                        CoulombStates* states_in_out) {
-  const int m = static_cast<int>(normals.size());
+  const auto m = static_cast<Eigen::Index>(normals.size());
   if (m > kBlockContactsMax) return false;
   if (m == 0) return true;
   CoulombStates& states = *states_in_out;
+  const Problem problem{w, e, normals, friction, tolerance};
   // A contact of unknown state starts in that of the impulse that would clear its own error
   // alone.
   const BlockVector u0 = e + w * *impulse;
-  for (int c = 0; c < m; ++c) {
+  for (Eigen::Index c = 0; c < m; ++c) {
     if (states[c] != State::kUnknown) continue;
     const Eigen::Matrix3d own = w.block<3, 3>(3 * c, 3 * c);
     const Vector3d alone =
@@ -237,15 +240,14 @@ bool SolveCoulombBlock(const BlockMatrix& w,
   }
   int same_states = 0;
   for (int iteration = 0; iteration < kNewtonIterations; ++iteration) {
-    if (!NewtonStep(w, e, normals, friction, tolerance, states, impulse)) return false;
+    if (!NewtonStep(problem, states, impulse)) return false;
     const BlockVector u = e + w * *impulse;
     // The states are judged once the Newton iterations for them have converged, or have had
     // kNewtonPerState.
-    const bool converged =
-        SlideResidual(*impulse, u, normals, friction, tolerance, states) <= kSlideTolerance;
+    const bool converged = SlideResidual(problem, *impulse, u, states) <= kSlideTolerance;
     if (!converged && ++same_states < kNewtonPerState) continue;
     same_states = 0;
-    if (!UpdateStates(*impulse, u, normals, friction, tolerance, &states) && converged) {
+    if (!UpdateStates(problem, *impulse, u, &states) && converged) {
       return true;
     }
   }
