@@ -49,7 +49,7 @@ bool ExactChain::SelectBlock(double h) {
     block_index_.push_back(found ? static_cast<int>(k) : -1);
     reuse = reuse && found;
   }
-  block_fits_ = !apart;
+  block_fits_ = !apart && !block_now_.empty();
   return reuse;
 }
 
@@ -149,7 +149,8 @@ bool ExactChain::BlockStep(double h, double friction, bool reuse) {
 }
 
 void ExactChain::AssembleBlock() {
-  // W's block (c, j) = [I, -[r_c]x] M(element of c, element of j) [I; [r_j]x].
+  // W's block (c, j) = [I, -[r_c]x] M(element of c, element of j) [I; [r_j]x]; M is symmetric,
+  // so W is too and only c >= j is formed.
   const auto m = static_cast<Eigen::Index>(block_now_.size());
   const auto e = static_cast<Eigen::Index>(block_from_b_.size());
   const Eigen::Map<const Eigen::MatrixXd> mobility(block_mobility_.data(), 6 * e, 6 * e);
@@ -159,14 +160,15 @@ void ExactChain::AssembleBlock() {
     Eigen::Matrix<double, 6, 3> from;
     from.topRows<3>().setIdentity();
     from.bottomRows<3>() = Skew(contact_arm_[block_now_[j]]);
-    for (Eigen::Index c = 0; c < m; ++c) {
+    const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 6 * kBlockContactsMax, 3> pushed =
+        mobility.middleCols<6>(Eigen::Index{6} * block_index_[j]) * from;
+    for (Eigen::Index c = j; c < m; ++c) {
       Eigen::Matrix<double, 3, 6> to;
       to.leftCols<3>().setIdentity();
       to.rightCols<3>() = -Skew(contact_arm_[block_now_[c]]);
-      w.block<3, 3>(3 * c, 3 * j) = to *
-                                    mobility.block<6, 6>(Eigen::Index{6} * block_index_[c],
-                                                         Eigen::Index{6} * block_index_[j]) *
-                                    from;
+      const Matrix3d block = to * pushed.middleRows<6>(Eigen::Index{6} * block_index_[c]);
+      w.block<3, 3>(3 * c, 3 * j) = block;
+      if (c != j) w.block<3, 3>(3 * j, 3 * c) = block.transpose();
     }
   }
 }
