@@ -26,7 +26,7 @@ Matrix3d Skew(const Vector3d& v) {
 
 }  // namespace
 
-bool ExactChain::SelectBlock(double h) {
+bool ExactChain::SelectBlock(double h, bool* reuse_out) {
   // The block: contacts that push now or would after the gradient step, if they are few voxel
   // contacts none of them deep inside (ground contacts, one per joint along one normal, settle
   // within a few gradient iterations). The elements' mobility can be reused when it was built
@@ -49,8 +49,8 @@ bool ExactChain::SelectBlock(double h) {
     block_index_.push_back(found ? static_cast<int>(k) : -1);
     reuse = reuse && found;
   }
-  block_fits_ = !apart && !block_now_.empty();
-  return reuse;
+  *reuse_out = reuse;
+  return !apart && !block_now_.empty();
 }
 
 void ExactChain::BuildBlock(double h) {

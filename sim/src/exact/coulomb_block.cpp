@@ -15,12 +15,15 @@ using Eigen::Vector3d;
 
 constexpr int kNewtonIterations = 24;
 constexpr int kNewtonPerState = 3;
-// A pivot below this fraction of the largest entry makes the Newton system singular.
-constexpr double kSingular = 0.0;
 // A sliding contact's tangential impulse within this fraction of its cone's radius is settled.
 constexpr double kSlideTolerance = 1e-9;
+// A tangential impulse within this fraction of its cone's radius of the boundary is on it.
+constexpr double kConeMargin = 1e-9;
 
 using State = CoulombState;
+
+// The part of `v` across the unit normal `n`.
+Vector3d Across(const Vector3d& v, const Vector3d& n) { return v - n.dot(v) * n; }
 
 // Two unit vectors across `n`.
 void Tangents(const Vector3d& n, Vector3d* t1, Vector3d* t2) {
@@ -29,11 +32,35 @@ void Tangents(const Vector3d& n, Vector3d* t1, Vector3d* t2) {
   *t2 = n.cross(*t1);
 }
 
+// The direction a tangential impulse keeps on its cone: its own, or any across `n` if none.
+Vector3d ConeDirection(const Vector3d& tangent, const Vector3d& n) {
+  if (tangent.norm() > 0.0) return tangent.normalized();
+  Vector3d t1;
+  Vector3d t2;
+  Tangents(n, &t1, &t2);
+  return t1;
+}
+
+// A sliding contact's tangential impulse less the one it should have: friction times its normal
+// impulse against the slip or, with no slip beyond `tolerance`, along its own direction.
+Vector3d SlideError(const Vector3d& lambda,
+                    const Vector3d& error,
+                    const Vector3d& n,
+                    double friction,
+                    double tolerance) {
+  const Vector3d tangent = Across(lambda, n);
+  const Vector3d slip = Across(error, n);
+  const double speed = slip.norm();
+  const double radius = friction * n.dot(lambda);
+  if (speed > tolerance) return tangent + radius * slip / speed;
+  return tangent - radius * ConeDirection(tangent, n);
+}
+
 State StateOf(const Vector3d& impulse, const Vector3d& normal, double friction) {
   const double pressing = normal.dot(impulse);
   if (pressing <= 0.0) return State::kApart;
-  const double tangent = (impulse - pressing * normal).norm();
-  if (friction > 0.0 && tangent < friction * pressing * (1.0 - 1e-9)) return State::kStick;
+  const double tangent = Across(impulse, normal).norm();
+  if (friction > 0.0 && tangent < friction * pressing * (1.0 - kConeMargin)) return State::kStick;
   return State::kSlide;
 }
 
@@ -47,18 +74,17 @@ struct Problem {
 };
 
 // Solves a x = b into b by Gaussian elimination with partial pivoting (a is overwritten); false
-// when a pivot is below kSingular of the largest entry.
+// when a pivot is zero or the solution not finite.
 bool SolveInPlace(BlockMatrix* a_in, BlockVector* b_in) {
   BlockMatrix& a = *a_in;
   BlockVector& b = *b_in;
   const int n = static_cast<int>(a.rows());
-  const double floor = kSingular * a.cwiseAbs().maxCoeff();
   for (int k = 0; k < n; ++k) {
     int pivot = k;
     for (int i = k + 1; i < n; ++i) {
       if (std::abs(a(i, k)) > std::abs(a(pivot, k))) pivot = i;
     }
-    if (!(std::abs(a(pivot, k)) > floor)) return false;
+    if (!(std::abs(a(pivot, k)) > 0.0)) return false;
     if (pivot != k) {
       a.row(pivot).swap(a.row(k));
       std::swap(b(pivot), b(k));
@@ -116,11 +142,10 @@ bool NewtonStep(const Problem& problem, const CoulombStates& states, BlockVector
       f(r + 2) = t2.dot(lambda);
       continue;
     }
+    const Vector3d residual = SlideError(lambda, error, n, friction, tolerance);
     if (speed <= tolerance) {
       // No slip to turn against: the tangential impulse keeps its direction on the cone.
-      const Vector3d tangent = across * lambda;
-      const Vector3d d = tangent.norm() > 0.0 ? Vector3d(tangent.normalized()) : t1;
-      const Vector3d residual = tangent - friction * pressing * d;
+      const Vector3d d = ConeDirection(Across(lambda, n), n);
       const Matrix3d own = across - friction * d * n.transpose();
       for (int k = 0; k < 2; ++k) {
         const Vector3d& t = k == 0 ? t1 : t2;
@@ -131,7 +156,6 @@ bool NewtonStep(const Problem& problem, const CoulombStates& states, BlockVector
     }
     // F_t = P lambda + friction * pressing * slip / |slip| on the tangent plane.
     const Vector3d s = slip / speed;
-    const Vector3d residual = across * lambda + friction * pressing * s;
     const Matrix3d own = across + friction * s * n.transpose();
     const Matrix3d turn = friction * pressing / speed * (across - s * s.transpose());
     const BlockMatrix rows = turn.lazyProduct(w.middleRows(r, 3));
@@ -152,7 +176,8 @@ double SlideResidual(const Problem& problem,
                      const BlockVector& impulse,
                      const BlockVector& u,
                      const CoulombStates& states) {
-  const auto& [w, e, normals, friction, tolerance] = problem;
+  const std::vector<Vector3d>& normals = problem.normals;
+  const double friction = problem.friction;
   double largest = 0.0;
   for (std::size_t c = 0; c < normals.size(); ++c) {
     if (states[c] != State::kSlide || friction == 0.0) continue;
@@ -160,14 +185,9 @@ double SlideResidual(const Problem& problem,
     const Vector3d& n = normals[c];
     const Vector3d lambda = impulse.segment<3>(r);
     const Vector3d error = u.segment<3>(r);
-    const Vector3d slip = error - n.dot(error) * n;
     const double pressing = n.dot(lambda);
-    const double speed = slip.norm();
     if (pressing <= 0.0) continue;
-    const Vector3d tangent = lambda - pressing * n;
-    const Vector3d residual = speed > tolerance
-                                  ? Vector3d(tangent + friction * pressing * slip / speed)
-                                  : Vector3d(tangent - friction * pressing * tangent.normalized());
+    const Vector3d residual = SlideError(lambda, error, n, friction, problem.tolerance);
     largest = std::max(largest, residual.norm() / (friction * pressing));
   }
   return largest;
@@ -178,7 +198,9 @@ bool UpdateStates(const Problem& problem,
                   const BlockVector& impulse,
                   const BlockVector& u,
                   CoulombStates* states) {
-  const auto& [w, e, normals, friction, tolerance] = problem;
+  const std::vector<Vector3d>& normals = problem.normals;
+  const double friction = problem.friction;
+  const double tolerance = problem.tolerance;
   // Of the pressed contacts that pull, only the one pulling hardest is let go at a time.
   bool changed = false;
   int release = -1;
@@ -190,8 +212,8 @@ bool UpdateStates(const Problem& problem,
     const Vector3d lambda = impulse.segment<3>(r);
     const Vector3d error = u.segment<3>(r);
     const double pressing = n.dot(lambda);
-    const Vector3d tangent = lambda - pressing * n;
-    const Vector3d slip = error - n.dot(error) * n;
+    const Vector3d tangent = Across(lambda, n);
+    const Vector3d slip = Across(error, n);
     State next = state;
     if (state == State::kApart) {
       if (n.dot(error) < -tolerance) {
@@ -203,7 +225,7 @@ bool UpdateStates(const Problem& problem,
         release = static_cast<int>(c);
       }
     } else if (state == State::kStick) {
-      if (tangent.norm() > friction * pressing * (1.0 + 1e-9)) next = State::kSlide;
+      if (tangent.norm() > friction * pressing * (1.0 + kConeMargin)) next = State::kSlide;
     } else if (friction > 0.0 && slip.norm() > tolerance && slip.dot(tangent) > 0.0) {
       next = State::kStick;
     }

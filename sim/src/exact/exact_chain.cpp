@@ -33,8 +33,8 @@ constexpr int kContactIterations = 30;
 // A solve stopped by kContactIterations with a velocity change above this left an unsettled
 // (possibly infeasible) set [m/s].
 constexpr double kContactSettledVelocity = 1e-3;
-// Gradient iterations before a few contacts are solved through a Delassus matrix built afresh,
-// and the factor by which each such step must cut the velocity change for W to be kept.
+// Gradient iterations before a block step with the elements' mobility built afresh, and the
+// factor by which each block step must cut the velocity change for the mobility to be kept.
 constexpr int kGradientBeforeBlock = 4;
 constexpr double kBlockContraction = 0.1;
 constexpr int kBlockBuilds = 1;  // At most, per solve: 6 re-solves for each element.
@@ -657,6 +657,20 @@ Vector3d ExactChain::ContactVelocity(std::size_t c, int i) const {
   return v_center + sol_[SpinRow(i)].cross(contact_arm_[c]);
 }
 
+void ExactChain::MomentumStep(double friction, bool restart, double* theta) {
+  // Nesterov's momentum on the gradient step contact_next_ from contact_previous_.
+  if (restart) *theta = 1.0;
+  const double theta_next = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * *theta * *theta));
+  const double momentum = (*theta - 1.0) / theta_next;
+  *theta = theta_next;
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    const Vector3d& next = contact_next_[c];
+    contact_impulse_[c] =
+        FrictionDisc(next + momentum * (next - contact_previous_[c]), contacts_[c].n_W, friction);
+    contact_previous_[c] = next;
+  }
+}
+
 void ExactChain::SolveContacts(double h, double friction) {
   // Accelerated projected gradient iterations on the contact impulses (Nesterov's momentum,
   // restarted whenever the step turns against the last one), each followed by an exact re-solve
@@ -704,12 +718,11 @@ void ExactChain::SolveContacts(double h, double friction) {
     }
     block_change = -1.0;
     if (block_allowed && (iteration >= kGradientBeforeBlock || block_h_ == h)) {
-      const bool reuse = SelectBlock(h);
-      if (block_fits_ &&
-          (reuse || (iteration >= kGradientBeforeBlock && block_builds < kBlockBuilds))) {
+      bool reuse = false;
+      const bool fits = SelectBlock(h, &reuse);
+      if (fits && (reuse || (iteration >= kGradientBeforeBlock && block_builds < kBlockBuilds))) {
         if (!reuse) ++block_builds;
-        const bool ok = BlockStep(h, friction, reuse);
-        if (ok) {
+        if (BlockStep(h, friction, reuse)) {
           block_change = change;
           theta = 1.0;
           contact_previous_ = contact_impulse_;
@@ -718,18 +731,7 @@ void ExactChain::SolveContacts(double h, double friction) {
         }
       }
     }
-    if (block_change < 0.0) {
-      if (turning > 0.0) theta = 1.0;
-      const double theta_next = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * theta * theta));
-      const double momentum = (theta - 1.0) / theta_next;
-      theta = theta_next;
-      for (std::size_t c = 0; c < contacts_.size(); ++c) {
-        const Vector3d& next = contact_next_[c];
-        contact_impulse_[c] = FrictionDisc(
-            next + momentum * (next - contact_previous_[c]), contacts_[c].n_W, friction);
-        contact_previous_[c] = next;
-      }
-    }
+    if (block_change < 0.0) MomentumStep(friction, turning > 0.0, &theta);
     rhs_ = rhs_base_;
     AddContactImpulses();
     Solve();

@@ -165,10 +165,12 @@ class ExactChain {
   void AddContactImpulses();
   // Velocity of contact c's point on element i after the last solve [m/s].
   Eigen::Vector3d ContactVelocity(std::size_t c, int i) const;
-  bool SelectBlock(double h);
+  // Whether the block of pressed contacts may be solved; `reuse`: with the kept mobility.
+  bool SelectBlock(double h, bool* reuse);
   void BuildBlock(double h);
   bool BlockStep(double h, double friction, bool reuse);
   void AssembleBlock();
+  void MomentumStep(double friction, bool restart, double* theta);
   void SolveContacts(double h, double friction);
   void UpdateInertia(int i);
   void Project();
@@ -223,12 +225,11 @@ class ExactChain {
   // The mobility of a few elements (column-major, six rows and columns per element: velocity
   // and angular velocity for impulse and angular impulse), those elements counted from end B,
   // and the sub-step and chain size it was built for; the contacts of the present block step,
-  // each one's element in block_from_b_, their normals, and whether the block may take them.
+  // each one's element in block_from_b_ and their normals.
   std::vector<double> block_mobility_;
   std::vector<int> block_from_b_;
   std::vector<int> block_now_, block_index_;
   std::vector<Eigen::Vector3d> block_normals_;
-  bool block_fits_ = false;
   // The present block's Delassus matrix (column-major, three rows and columns per contact) and
   // the contacts it was assembled for.
   std::vector<double> block_w_;
