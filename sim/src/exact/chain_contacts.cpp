@@ -91,6 +91,24 @@ bool NearestOnCoveredFace(const ContactBox& box, const Eigen::Vector3d& p) {
   return false;
 }
 
+// Whether the segment [a, b] lies wholly beyond a face of the cube that a neighbouring voxel
+// covers, by more than `slack` [m]: every point of the cube nearest to it is on that face
+// (NearestOnCoveredFace), and stays there while no point of the segment moves farther.
+bool BeyondCoveredFace(const ContactBox& box,
+                       const Eigen::Vector3d& a,
+                       const Eigen::Vector3d& b,
+                       double slack) {
+  if (box.covered == 0) return false;
+  const double half = 0.5 * box.size + slack;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double low = std::min(a[axis], b[axis]) - box.centre[axis];
+    const double high = std::max(a[axis], b[axis]) - box.centre[axis];
+    if ((high < -half && box.Covered(2 * axis)) || (low > half && box.Covered(2 * axis + 1)))
+      return true;
+  }
+  return false;
+}
+
 // Whether the cube's uncovered faces lie across one axis at most: the inside of a flat face of
 // the obstacles (or a buried cube), over which a straight segment comes nearest at one of its
 // joints or where the face ends, at a cube with an edge.
@@ -102,9 +120,9 @@ bool InsideFlatFace(const ContactBox& box) {
   return axes <= 1;
 }
 
-// The cubes within `margin` of the element [a, b] and more: those listed for a larger reach,
-// while the element has moved by less than the difference (no point of it moved farther than
-// its ends did).
+// The cubes within `margin` of the element [a, b] and more, less those it lies beyond a covered
+// face of: those listed for a larger reach, while the element has moved by less than the
+// difference and than kSlack (no point of it moved farther than its ends did).
 const std::vector<ContactBox>& NearBoxes(const ContactGeometry& geometry,
                                          const Eigen::Vector3d& a,
                                          const Eigen::Vector3d& b,
@@ -114,11 +132,13 @@ const std::vector<ContactBox>& NearBoxes(const ContactGeometry& geometry,
   constexpr double kSlack = 0.005;  // [m]
   const double moved =
       std::sqrt(std::max((a - cache->a).squaredNorm(), (b - cache->b).squaredNorm()));
-  if (margin + moved > cache->reach) {
+  if (margin + moved > cache->reach || moved > kSlack) {
     cache->a = a;
     cache->b = b;
     cache->reach = margin + kSlack;
     geometry.BoxesNear(a, b, radius, cache->reach, &cache->region, &cache->near);
+    std::erase_if(cache->near,
+                  [&](const ContactBox& box) { return BeyondCoveredFace(box, a, b, kSlack); });
   }
   return cache->near;
 }
@@ -177,10 +197,17 @@ void KeepSupportContacts(std::size_t begin,
                          std::size_t segment,
                          std::vector<char>* kept,
                          std::vector<ChainContact>* contacts) {
-  constexpr double kEdge = 1e-3;  // [m].
+  constexpr double kEdge = 1e-3;            // [m].
+  constexpr double kSupportSpacing = 0.01;  // [m].
   std::vector<ChainContact>& all = *contacts;
   auto same = [&](std::size_t c, std::size_t d) {
     return all[c].n_W.dot(all[d].n_W) >= kSameContactDirection;
+  };
+  // Two supports of the segment, such as two corners under it: far apart along the axis and
+  // within kEdge of each other's distance.
+  auto apart = [&](std::size_t c, std::size_t d) {
+    return std::abs(all[c].s - all[d].s) >= kSupportSpacing &&
+           std::abs(all[c].distance - all[d].distance) <= kEdge;
   };
   // Nearer, ties to the first: order-independent, whatever the cubes' order.
   auto nearer = [&](std::size_t d, std::size_t c) {
@@ -192,7 +219,7 @@ void KeepSupportContacts(std::size_t begin,
     for (std::size_t d = begin; d < all.size() && (*kept)[c - begin]; ++d) {
       if (d == c || !same(c, d)) continue;
       if ((d < segment) == at_joint) {
-        if (nearer(d, c)) (*kept)[c - begin] = 0;
+        if (nearer(d, c) && (at_joint || !apart(c, d))) (*kept)[c - begin] = 0;
       } else if (!at_joint && all[d].distance <= all[c].distance + kEdge) {
         (*kept)[c - begin] = 0;  // A joint holds this face: not an edge under the element.
       }
@@ -234,6 +261,7 @@ void FindChainContacts(const ExactChain& chain,
     const std::vector<ContactBox>& boxes =
         NearBoxes(geometry, a, b, radius, margin, &(*caches)[from_b]);
     for (const ContactBox& box : boxes) {
+      if (BeyondCoveredFace(box, a, b, 0.0)) continue;
       // The element's end joint, as on the ground plane (a joint inside the cube is left to
       // the segment's contact below).
       Eigen::Vector3d joint;
@@ -248,6 +276,7 @@ void FindChainContacts(const ExactChain& chain,
     }
     const std::size_t segment_begin = contacts->size();
     for (const ContactBox& box : boxes) {
+      if (BeyondCoveredFace(box, a, b, 0.0)) continue;
       if (InsideFlatFace(box) && !SegmentMeetsBox(a, b, box)) continue;
       Eigen::Vector3d p;
       Eigen::Vector3d q;
