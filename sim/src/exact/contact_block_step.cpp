@@ -157,16 +157,15 @@ void ExactChain::AssembleBlock() {
   block_w_.resize(static_cast<std::size_t>(9 * m * m));
   Eigen::Map<Eigen::MatrixXd> w(block_w_.data(), 3 * m, 3 * m);
   for (Eigen::Index j = 0; j < m; ++j) {
-    Eigen::Matrix<double, 6, 3> from;
-    from.topRows<3>().setIdentity();
-    from.bottomRows<3>() = Skew(contact_arm_[block_now_[j]]);
-    const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 6 * kBlockContactsMax, 3> pushed =
-        mobility.middleCols<6>(Eigen::Index{6} * block_index_[j]) * from;
+    const Matrix3d arm_j = Skew(contact_arm_[block_now_[j]]);
+    const Eigen::Index q = Eigen::Index{6} * block_index_[j];
     for (Eigen::Index c = j; c < m; ++c) {
-      Eigen::Matrix<double, 3, 6> to;
-      to.leftCols<3>().setIdentity();
-      to.rightCols<3>() = -Skew(contact_arm_[block_now_[c]]);
-      const Matrix3d block = to * pushed.middleRows<6>(Eigen::Index{6} * block_index_[c]);
+      const Eigen::Index p = Eigen::Index{6} * block_index_[c];
+      // Velocity and spin of c's element for a unit impulse at j's point.
+      const Matrix3d velocity = mobility.block<3, 3>(p, q) + mobility.block<3, 3>(p, q + 3) * arm_j;
+      const Matrix3d spin =
+          mobility.block<3, 3>(p + 3, q) + mobility.block<3, 3>(p + 3, q + 3) * arm_j;
+      const Matrix3d block = velocity - Skew(contact_arm_[block_now_[c]]) * spin;
       w.block<3, 3>(3 * c, 3 * j) = block;
       if (c != j) w.block<3, 3>(3 * j, 3 * c) = block.transpose();
     }

@@ -1,5 +1,6 @@
 #include "coulomb_block.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <utility>
@@ -73,10 +74,18 @@ struct Problem {
   double tolerance;  // [m/s]
 };
 
+// Newton's matrix, row by row.
+using NewtonMatrix = Eigen::Matrix<double,
+                                   Eigen::Dynamic,
+                                   Eigen::Dynamic,
+                                   Eigen::RowMajor,
+                                   3 * kBlockContactsMax,
+                                   3 * kBlockContactsMax>;
+
 // Solves a x = b into b by Gaussian elimination with partial pivoting (a is overwritten); false
 // when a pivot is zero or the solution not finite.
-bool SolveInPlace(BlockMatrix* a_in, BlockVector* b_in) {
-  BlockMatrix& a = *a_in;
+bool SolveInPlace(NewtonMatrix* a_in, BlockVector* b_in) {
+  NewtonMatrix& a = *a_in;
   BlockVector& b = *b_in;
   const int n = static_cast<int>(a.rows());
   for (int k = 0; k < n; ++k) {
@@ -86,18 +95,20 @@ bool SolveInPlace(BlockMatrix* a_in, BlockVector* b_in) {
     }
     if (!(std::abs(a(pivot, k)) > 0.0)) return false;
     if (pivot != k) {
-      a.row(pivot).swap(a.row(k));
+      a.row(pivot).tail(n - k).swap(a.row(k).tail(n - k));
       std::swap(b(pivot), b(k));
     }
     const int rest = n - k - 1;
-    a.col(k).tail(rest) /= a(k, k);
-    a.bottomRightCorner(rest, rest).noalias() -= a.col(k).tail(rest) * a.row(k).tail(rest);
-    b.tail(rest) -= b(k) * a.col(k).tail(rest);
+    for (int i = k + 1; i < n; ++i) {
+      const double factor = a(i, k) / a(k, k);
+      if (factor == 0.0) continue;
+      a.row(i).tail(rest) -= factor * a.row(k).tail(rest);
+      b(i) -= factor * b(k);
+    }
   }
   for (int k = n - 1; k >= 0; --k) {
-    double sum = b(k);
-    for (int j = k + 1; j < n; ++j) sum -= a(k, j) * b(j);
-    b(k) = sum / a(k, k);
+    const int rest = n - k - 1;
+    b(k) = (b(k) - a.row(k).tail(rest).dot(b.tail(rest))) / a(k, k);
   }
   return b.allFinite();
 }
@@ -109,62 +120,59 @@ bool NewtonStep(const Problem& problem, const CoulombStates& states, BlockVector
   const auto& [w, e, normals, friction, tolerance] = problem;
   const auto m = static_cast<Eigen::Index>(normals.size());
   const BlockVector u = e + w * *impulse;
-  BlockMatrix jacobian = BlockMatrix::Zero(3 * m, 3 * m);
+  NewtonMatrix jacobian(3 * m, 3 * m);
   BlockVector f(3 * m);
   for (Eigen::Index c = 0; c < m; ++c) {
     const Eigen::Index r = 3 * c;
     const Vector3d& n = normals[c];
     const Vector3d lambda = impulse->segment<3>(r);
     const Vector3d error = u.segment<3>(r);
+    // The rows are rows of W (its columns: W is symmetric) mixed by `mix`, plus `own` on the
+    // contact's diagonal block.
+    Matrix3d mix = Matrix3d::Identity();
+    Matrix3d own = Matrix3d::Zero();
     if (states[c] == State::kApart) {
-      jacobian.block<3, 3>(r, r).setIdentity();
+      mix.setZero();
+      own.setIdentity();
       f.segment<3>(r) = lambda;
-      continue;
-    }
-    if (states[c] == State::kStick) {
-      jacobian.middleRows(r, 3) = w.middleRows(r, 3);
+    } else if (states[c] == State::kStick) {
       f.segment<3>(r) = error;
-      continue;
-    }
-    jacobian.row(r) = n.transpose() * w.middleRows(r, 3);
-    f(r) = n.dot(error);
-    Vector3d t1;
-    Vector3d t2;
-    Tangents(n, &t1, &t2);
-    const Matrix3d across = Matrix3d::Identity() - n * n.transpose();
-    const Vector3d slip = across * error;
-    const double speed = slip.norm();
-    const double pressing = n.dot(lambda);
-    if (friction == 0.0) {
-      jacobian.block<1, 3>(r + 1, r) = t1.transpose();
-      jacobian.block<1, 3>(r + 2, r) = t2.transpose();
-      f(r + 1) = t1.dot(lambda);
-      f(r + 2) = t2.dot(lambda);
-      continue;
-    }
-    const Vector3d residual = SlideError(lambda, error, n, friction, tolerance);
-    if (speed <= tolerance) {
-      // No slip to turn against: the tangential impulse keeps its direction on the cone.
-      const Vector3d d = ConeDirection(Across(lambda, n), n);
-      const Matrix3d own = across - friction * d * n.transpose();
-      for (int k = 0; k < 2; ++k) {
-        const Vector3d& t = k == 0 ? t1 : t2;
-        jacobian.block<1, 3>(r + 1 + k, r) = t.transpose() * own;
-        f(r + 1 + k) = t.dot(residual);
+    } else {
+      Vector3d t1;
+      Vector3d t2;
+      Tangents(n, &t1, &t2);
+      f(r) = n.dot(error);
+      mix.setZero();
+      mix.row(0) = n.transpose();
+      const Matrix3d across = Matrix3d::Identity() - n * n.transpose();
+      const Vector3d slip = across * error;
+      const double speed = slip.norm();
+      const double pressing = n.dot(lambda);
+      Matrix3d tangential = across;  // Of the tangential impulse error on lambda.
+      if (friction == 0.0) {
+        f(r + 1) = t1.dot(lambda);
+        f(r + 2) = t2.dot(lambda);
+      } else {
+        const Vector3d residual = SlideError(lambda, error, n, friction, tolerance);
+        f(r + 1) = t1.dot(residual);
+        f(r + 2) = t2.dot(residual);
+        if (speed <= tolerance) {
+          // No slip to turn against: the tangential impulse keeps its direction on the cone.
+          tangential -= friction * ConeDirection(Across(lambda, n), n) * n.transpose();
+        } else {
+          // F_t = P lambda + friction * pressing * slip / |slip| on the tangent plane.
+          const Vector3d s = slip / speed;
+          tangential += friction * s * n.transpose();
+          const Matrix3d turn = friction * pressing / speed * (across - s * s.transpose());
+          mix.row(1) = t1.transpose() * turn;
+          mix.row(2) = t2.transpose() * turn;
+        }
       }
-      continue;
+      own.row(1) = t1.transpose() * tangential;
+      own.row(2) = t2.transpose() * tangential;
     }
-    // F_t = P lambda + friction * pressing * slip / |slip| on the tangent plane.
-    const Vector3d s = slip / speed;
-    const Matrix3d own = across + friction * s * n.transpose();
-    const Matrix3d turn = friction * pressing / speed * (across - s * s.transpose());
-    const BlockMatrix rows = turn.lazyProduct(w.middleRows(r, 3));
-    for (int k = 0; k < 2; ++k) {
-      const Vector3d& t = k == 0 ? t1 : t2;
-      jacobian.row(r + 1 + k) = t.transpose() * rows;
-      jacobian.block<1, 3>(r + 1 + k, r) += t.transpose() * own;
-      f(r + 1 + k) = t.dot(residual);
-    }
+    jacobian.middleRows(r, 3).noalias() = mix * w.middleCols(r, 3).transpose();
+    jacobian.block<3, 3>(r, r) += own;
   }
   if (!SolveInPlace(&jacobian, &f)) return false;
   *impulse -= f;
@@ -260,6 +268,9 @@ bool SolveCoulombBlock(const BlockMatrix& w,
         impulse->segment<3>(3 * c) - own.partialPivLu().solve(Vector3d(u0.segment<3>(3 * c)));
     states[c] = StateOf(alone, normals[c], friction);
   }
+  // States converged on before lead where they led then: the updates cycle.
+  std::array<CoulombStates, kNewtonIterations> converged_states{};
+  int converged_count = 0;
   int same_states = 0;
   for (int iteration = 0; iteration < kNewtonIterations; ++iteration) {
     if (!NewtonStep(problem, states, impulse)) return false;
@@ -269,6 +280,11 @@ bool SolveCoulombBlock(const BlockMatrix& w,
     const bool converged = SlideResidual(problem, *impulse, u, states) <= kSlideTolerance;
     if (!converged && ++same_states < kNewtonPerState) continue;
     same_states = 0;
+    if (converged) {
+      const auto end = converged_states.begin() + converged_count;
+      if (std::find(converged_states.begin(), end, states) != end) return false;
+      converged_states[converged_count++] = states;
+    }
     if (!UpdateStates(problem, *impulse, u, &states) && converged) {
       return true;
     }

@@ -26,7 +26,7 @@ using CoulombStates = std::array<CoulombState, kBlockContactsMax>;
 /// the slip on its boundary. Starts from `impulse` and `states` (a contact of unknown state from
 /// that of the impulse that would clear its own error alone) and returns the states found;
 /// errors within `tolerance` [m/s] count as zero. Returns false when the states have not
-/// settled.
+/// settled (or cycle).
 bool SolveCoulombBlock(const BlockMatrix& w,
                        const BlockVector& e,
                        const std::vector<Eigen::Vector3d>& normals,
