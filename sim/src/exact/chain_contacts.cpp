@@ -130,9 +130,9 @@ const std::vector<ContactBox>& NearBoxes(const ContactGeometry& geometry,
                                          double margin,
                                          ElementContactCache* cache) {
   constexpr double kSlack = 0.005;  // [m]
-  const double moved =
-      std::sqrt(std::max((a - cache->a).squaredNorm(), (b - cache->b).squaredNorm()));
-  if (margin + moved > cache->reach || moved > kSlack) {
+  const double moved_squared = std::max((a - cache->a).squaredNorm(), (b - cache->b).squaredNorm());
+  const double allowed = std::min(cache->reach - margin, kSlack);
+  if (allowed < 0.0 || moved_squared > allowed * allowed) {
     cache->a = a;
     cache->b = b;
     cache->reach = margin + kSlack;

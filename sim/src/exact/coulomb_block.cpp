@@ -113,70 +113,115 @@ bool SolveInPlace(NewtonMatrix* a_in, BlockVector* b_in) {
   return b.allFinite();
 }
 
-// One Newton step on the contacts' equations for their states: impulse zero when apart, no
-// velocity error when sticking, and when sliding no normal error and a tangential impulse of
-// friction times the normal one against the slip. False when the system is singular.
+// One contact's equations in a Newton step: `count` rows coupled to the other contacts, each
+// W's rows mixed by a row of `mix` plus a row of `own` on the contact's impulse, of values `f`;
+// its other equations involve its impulse only and are met by any step of it of the form
+// basis * (`count` unknowns) + offset.
+struct ContactRows {
+  int count = 0;
+  Matrix3d mix = Matrix3d::Zero();
+  Matrix3d own = Matrix3d::Zero();
+  Vector3d f = Vector3d::Zero();
+  Matrix3d basis = Matrix3d::Zero();
+  Vector3d offset = Vector3d::Zero();
+};
+
+// The equations of a contact in `state` with impulse `lambda` and velocity error `error`:
+// impulse zero when apart, no velocity error when sticking, and when sliding no normal error and
+// a tangential impulse of friction times the normal one against the slip.
+ContactRows RowsOf(const Problem& problem,
+                   State state,
+                   const Vector3d& n,
+                   const Vector3d& lambda,
+                   const Vector3d& error) {
+  const double friction = problem.friction;
+  ContactRows rows;
+  if (state == State::kApart) {
+    rows.offset = lambda;
+    return rows;
+  }
+  if (state == State::kStick) {
+    rows.count = 3;
+    rows.mix.setIdentity();
+    rows.f = error;
+    rows.basis.setIdentity();
+    return rows;
+  }
+  // Sliding: the normal row is coupled.
+  rows.mix.row(0) = n.transpose();
+  rows.f(0) = n.dot(error);
+  rows.basis.col(0) = n;
+  rows.count = 1;
+  if (friction == 0.0) {
+    rows.offset = Across(lambda, n);
+    return rows;
+  }
+  const Vector3d residual = SlideError(lambda, error, n, friction, problem.tolerance);
+  const Vector3d slip = Across(error, n);
+  const double speed = slip.norm();
+  if (speed <= problem.tolerance) {
+    // No slip to turn against: the tangential impulse keeps its direction d on the cone, its
+    // rows P - friction d n^T.
+    rows.basis.col(0) += friction * ConeDirection(Across(lambda, n), n);
+    rows.offset = residual;
+    return rows;
+  }
+  // F_t = P lambda + friction * pressing * s, s = slip / |slip|: along s its row is
+  // s^T + friction n^T (the contact's own), across it (q = n x s) q^T plus
+  // friction * pressing / |slip| q^T W's rows.
+  const Vector3d s = slip / speed;
+  const Vector3d q = n.cross(s);
+  rows.mix.row(1) = friction * n.dot(lambda) / speed * q.transpose();
+  rows.own.row(1) = q.transpose();
+  rows.f(1) = q.dot(residual);
+  rows.basis.col(0) = n - friction * s;
+  rows.basis.col(1) = q;
+  rows.offset = s.dot(residual) * s;
+  rows.count = 2;
+  return rows;
+}
+
+// One Newton step on the contacts' equations for their states, solved for the unknowns their
+// coupled rows leave. False when the system is singular.
 bool NewtonStep(const Problem& problem, const CoulombStates& states, BlockVector* impulse) {
   const auto& [w, e, normals, friction, tolerance] = problem;
   const auto m = static_cast<Eigen::Index>(normals.size());
   const BlockVector u = e + w * *impulse;
-  NewtonMatrix jacobian(3 * m, 3 * m);
-  BlockVector f(3 * m);
+  std::array<ContactRows, kBlockContactsMax> equations;
+  std::array<Eigen::Index, kBlockContactsMax + 1> start{};
+  BlockVector offset(3 * m);
   for (Eigen::Index c = 0; c < m; ++c) {
     const Eigen::Index r = 3 * c;
-    const Vector3d& n = normals[c];
-    const Vector3d lambda = impulse->segment<3>(r);
-    const Vector3d error = u.segment<3>(r);
-    // The rows are rows of W (its columns: W is symmetric) mixed by `mix`, plus `own` on the
-    // contact's diagonal block.
-    Matrix3d mix = Matrix3d::Identity();
-    Matrix3d own = Matrix3d::Zero();
-    if (states[c] == State::kApart) {
-      mix.setZero();
-      own.setIdentity();
-      f.segment<3>(r) = lambda;
-    } else if (states[c] == State::kStick) {
-      f.segment<3>(r) = error;
-    } else {
-      Vector3d t1;
-      Vector3d t2;
-      Tangents(n, &t1, &t2);
-      f(r) = n.dot(error);
-      mix.setZero();
-      mix.row(0) = n.transpose();
-      const Matrix3d across = Matrix3d::Identity() - n * n.transpose();
-      const Vector3d slip = across * error;
-      const double speed = slip.norm();
-      const double pressing = n.dot(lambda);
-      Matrix3d tangential = across;  // Of the tangential impulse error on lambda.
-      if (friction == 0.0) {
-        f(r + 1) = t1.dot(lambda);
-        f(r + 2) = t2.dot(lambda);
-      } else {
-        const Vector3d residual = SlideError(lambda, error, n, friction, tolerance);
-        f(r + 1) = t1.dot(residual);
-        f(r + 2) = t2.dot(residual);
-        if (speed <= tolerance) {
-          // No slip to turn against: the tangential impulse keeps its direction on the cone.
-          tangential -= friction * ConeDirection(Across(lambda, n), n) * n.transpose();
-        } else {
-          // F_t = P lambda + friction * pressing * slip / |slip| on the tangent plane.
-          const Vector3d s = slip / speed;
-          tangential += friction * s * n.transpose();
-          const Matrix3d turn = friction * pressing / speed * (across - s * s.transpose());
-          mix.row(1) = t1.transpose() * turn;
-          mix.row(2) = t2.transpose() * turn;
-        }
-      }
-      own.row(1) = t1.transpose() * tangential;
-      own.row(2) = t2.transpose() * tangential;
-    }
-    jacobian.middleRows(r, 3).noalias() = mix * w.middleCols(r, 3).transpose();
-    jacobian.block<3, 3>(r, r) += own;
+    equations[c] =
+        RowsOf(problem, states[c], normals[c], impulse->segment<3>(r), Vector3d(u.segment<3>(r)));
+    start[c + 1] = start[c] + equations[c].count;
+    offset.segment<3>(r) = equations[c].offset;
   }
-  if (!SolveInPlace(&jacobian, &f)) return false;
-  *impulse -= f;
-  return true;
+  const Eigen::Index size = start[m];
+  NewtonMatrix reduced(size, size);
+  BlockVector rhs(size);
+  Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, 3 * kBlockContactsMax> row;
+  for (Eigen::Index c = 0; c < m; ++c) {
+    const ContactRows& rows = equations[c];
+    for (int k = 0; k < rows.count; ++k) {
+      const Eigen::Index i = start[c] + k;
+      row.noalias() = rows.mix.row(k) * w.middleCols(3 * c, 3).transpose();
+      row.segment<3>(3 * c) += rows.own.row(k);
+      rhs(i) = rows.f(k) - row.dot(offset);
+      for (Eigen::Index j = 0; j < m; ++j) {
+        const Eigen::Index count = equations[j].count;
+        reduced.row(i).segment(start[j], count).noalias() =
+            row.segment<3>(3 * j) * equations[j].basis.leftCols(count);
+      }
+    }
+  }
+  if (!SolveInPlace(&reduced, &rhs)) return false;
+  for (Eigen::Index c = 0; c < m; ++c) {
+    const ContactRows& rows = equations[c];
+    impulse->segment<3>(3 * c) -=
+        rows.basis.leftCols(rows.count) * rhs.segment(start[c], rows.count) + rows.offset;
+  }
+  return impulse->allFinite();
 }
 
 // Largest tangential impulse error of the sliding contacts, over their cones' radii.

@@ -379,7 +379,8 @@ void LeftBlocks(int k,
 // cut to the friction disc of its normal part.
 Vector3d FrictionDisc(const Vector3d& impulse, const Vector3d& normal, double friction) {
   const double along = impulse.dot(normal);
-  const double pressing = std::max(0.0, along);
+  if (!(along > 0.0)) return Vector3d::Zero();
+  const double pressing = along;
   Vector3d tangent = impulse - along * normal;
   const double limit = friction * pressing;
   const double norm = tangent.norm();
