@@ -124,5 +124,46 @@ TEST(ChainContacts, CachedCubesGiveTheContactsOfAFreshSearch) {
   EXPECT_GT(deepest, -2e-3);
 }
 
+// An element lying across two cubes is held at both (two supports far apart along it); raised
+// at one end by more than a millimetre, only at the nearer.
+TEST(ChainContacts, AnElementAcrossTwoCubesIsHeldAtBothUnlessOneIsClearlyNearer) {
+  const TetherConfig tether;
+  const std::vector<Vector3d> cubes = {Vector3d(-0.125, 0.025, 0.025),
+                                       Vector3d(0.125, 0.025, 0.025)};
+  Box workspace;
+  workspace.min = Vector3d(-1.0, -1.0, -0.5);
+  workspace.max = Vector3d(1.0, 1.0, 1.0);
+  const maps::World world = maps::MakeWorld(
+      maps::OccupancyMap::FromVoxels(0.05, cubes), std::nullopt, std::nullopt, workspace);
+  const ContactGeometry geometry(MakeModel(RobotConfig{}, tether, SimConfig{}, &world));
+  const double top = 0.05 + tether.radius;  // Axis height resting on the cubes [m].
+  for (const double raised : {0.0, 0.003}) {
+    // The middle element of three spans both cubes; its end at +x is `raised` higher.
+    const std::vector<Vector3d> joints = {Vector3d(-0.75, 0.025, top + 0.001),
+                                          Vector3d(-0.25, 0.025, top + 0.001),
+                                          Vector3d(0.25, 0.025, top + 0.001 + raised),
+                                          Vector3d(0.75, 0.025, top + 0.001 + raised)};
+    const ExactChain chain(ExactChainParamsFrom(tether), joints);
+    std::vector<ElementContactCache> caches;
+    std::vector<ChainContact> contacts;
+    FindChainContacts(chain, geometry, tether.radius, 0.02, &caches, &contacts);
+    std::vector<double> along;  // Of the middle element's contacts, from its centre along +x [m].
+    for (const ChainContact& c : contacts) {
+      ASSERT_EQ(c.element_from_b, 1) << "raised " << raised;
+      EXPECT_NEAR((c.n_W - Vector3d::UnitZ()).norm(), 0.0, 0.2);
+      along.push_back(c.s * (chain.axis(1).x() > 0.0 ? 1.0 : -1.0));
+    }
+    std::sort(along.begin(), along.end());
+    if (raised == 0.0) {
+      ASSERT_EQ(along.size(), 2u);
+      EXPECT_NEAR(along[0], -0.125, 0.026);
+      EXPECT_NEAR(along[1], 0.125, 0.026);
+    } else {
+      ASSERT_EQ(along.size(), 1u);
+      EXPECT_NEAR(along[0], -0.125, 0.026);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace marsupial::sim

@@ -71,11 +71,25 @@ TEST(ExactTetherContacts, TetherSlidingAroundAVoxelColumnFollowsTheCapstanEquati
   const double end_s = 6.0;
   const int steps = static_cast<int>(std::round(end_s / dt));
   long long sliding_solves = 0;  // Contact re-solves while the tether slides.
+  int ratio_steps = 0;
+  int turns = 0;  // Steps at which the tension ratio's change turned.
+  double last_ratio = 0.0;
+  double last_change = 0.0;
   for (int step = 1; step <= steps; ++step) {
     const ChainStepResult result = run.Step(dt, true);
     const double t = run.time();
     ASSERT_EQ(result.status, ChainStepStatus::kOk) << "t = " << t;
     if (t > scene.settle_s) sliding_solves += result.contact_solves;
+    // The tension ratio over the last two seconds, every step, and how often its change turns.
+    if (t > end_s - 2.0) {
+      const double ratio = chain.Tension(0) / chain.Tension(chain.size());
+      const double change = ratio - last_ratio;
+      if (ratio_steps > 1 && change * last_change < 0.0) ++turns;
+      ratio_sum += ratio;
+      ++ratio_steps;
+      last_ratio = ratio;
+      last_change = change;
+    }
     if (step % 20 != 0) continue;
 
     // Penetration of every capsule into the exact voxel cubes, and which elements touch.
@@ -98,35 +112,42 @@ TEST(ExactTetherContacts, TetherSlidingAroundAVoxelColumnFollowsTheCapstanEquati
     for (int j = 1; j < chain.size(); ++j) {
       if (touching[j - 1] || touching[j]) angle += TurningAngle(chain, j);
     }
-    ratio_sum += chain.Tension(0) / chain.Tension(chain.size());
     capstan_sum += std::exp(mu * angle);
     angle_sum += angle;
     ++samples;
   }
   ASSERT_GT(samples, 0);
-  const double ratio = ratio_sum / samples;
+  ASSERT_GT(ratio_steps, 0);
+  const double ratio = ratio_sum / ratio_steps;
+  const double turning = static_cast<double>(turns) / ratio_steps;
   const double capstan_measured = capstan_sum / samples;
   const double capstan_ideal = std::exp(mu * kPi);
   RecordProperty("tension_ratio", std::to_string(ratio));
   RecordProperty("capstan_measured_angles", std::to_string(capstan_measured));
   RecordProperty("wrap_angle_rad", std::to_string(angle_sum / samples));
   RecordProperty("deepest_m", std::to_string(deepest));
+  RecordProperty("ratio_turning_steps", std::to_string(turning));
   const double solves_per_step =
       static_cast<double>(sliding_solves) / std::round((end_s - scene.settle_s) / dt);
   RecordProperty("contact_solves_per_step", std::to_string(solves_per_step));
   std::printf(
       "tension ratio %.4f, e^(mu pi) %.4f, capstan over measured angles %.4f "
-      "(mean wrap %.4f rad), deepest %.2e m, %.2f contact re-solves per step sliding\n",
+      "(mean wrap %.4f rad), deepest %.2e m, %.2f contact re-solves per step sliding, ratio's "
+      "change turning at %.3f of the steps\n",
       ratio,
       capstan_ideal,
       capstan_measured,
       angle_sum / samples,
       deepest,
-      solves_per_step);
+      solves_per_step,
+      turning);
   // The far end slid towards the column: the tether really moved round it.
   EXPECT_LT(run.end_b().p_W.x(), scene.leg - 0.3);
   EXPECT_NEAR(ratio, capstan_ideal, 0.10 * capstan_ideal);
   EXPECT_NEAR(ratio, capstan_measured, 0.05 * capstan_measured);
+  // Steady sliding, not a tension jumping up and down from step to step (a chain chattering
+  // between contacts turns at nearly every other step).
+  EXPECT_LT(turning, 0.1);
   EXPECT_GT(deepest, -2e-3);
 }
 

@@ -261,7 +261,6 @@ void FindChainContacts(const ExactChain& chain,
     const std::vector<ContactBox>& boxes =
         NearBoxes(geometry, a, b, radius, margin, &(*caches)[from_b]);
     for (const ContactBox& box : boxes) {
-      if (BeyondCoveredFace(box, a, b, 0.0)) continue;
       // The element's end joint, as on the ground plane (a joint inside the cube is left to
       // the segment's contact below).
       Eigen::Vector3d joint;
@@ -276,7 +275,6 @@ void FindChainContacts(const ExactChain& chain,
     }
     const std::size_t segment_begin = contacts->size();
     for (const ContactBox& box : boxes) {
-      if (BeyondCoveredFace(box, a, b, 0.0)) continue;
       if (InsideFlatFace(box) && !SegmentMeetsBox(a, b, box)) continue;
       Eigen::Vector3d p;
       Eigen::Vector3d q;
