@@ -138,31 +138,53 @@ void BM_ExactChainLying(benchmark::State& state) {
 }
 BENCHMARK(BM_ExactChainLying)->Arg(100)->Arg(300)->Arg(700)->Unit(benchmark::kMicrosecond);
 
-// Scene "wrap" (the capstan test's): a U of 0.15 m elements laid half round a vertical column of
-// 0.05 m voxels (radius 0.5 m), no gravity, end A pulled along the legs at 0.1 m/s, end B a 0.5 kg
-// mass held back by 10 N, friction 0.3, stepped at 1 ms with the voxel contacts found every step;
-// timed over 2 s of sliding after 2.5 s. With the argument 0 the same chain and ends step without
-// contacts (the chain pulls straight through the column): the cost of a free chain of that length.
+// Scene "wrap" (the capstan test's): a U of elements laid half round a vertical column of voxels
+// (radius 0.5 m), no gravity, end A pulled along the legs at 0.1 m/s, end B a 0.5 kg mass held
+// back by 10 N, stepped at 1 ms with the voxel contacts found every step; timed over 2 s of
+// sliding after 2.5 s. Arguments: contacts (1) or none (0: the same chain and ends step without
+// them and pull straight through the column, the cost of a free chain of that length), the voxel
+// edge [mm], the friction [tenths] and the element length [mm]. Reports the tension ratio across
+// the wrap over the timed steps (against e^(friction pi)) and the share of steps at which its
+// change turns (a tension jumping from step to step turns at nearly every other one).
 void BM_ExactChainWrap(benchmark::State& state) {
   const bool with_contacts = state.range(0) != 0;
+  marsupial::bench::WrapScene scene;
+  scene.resolution = 1e-3 * static_cast<double>(state.range(1));
   marsupial::TetherConfig tether;
-  tether.friction = kFriction;
-  marsupial::bench::WrapRun run(marsupial::bench::WrapScene{}, tether);
+  tether.friction = 0.1 * static_cast<double>(state.range(2));
+  tether.element_length = 1e-3 * static_cast<double>(state.range(3));
+  marsupial::bench::WrapRun run(scene, tether);
   const double dt = 0.001;
   for (int i = 0; i < 2500; ++i) run.Step(dt, with_contacts);
   long long solves = 0;
+  double ratio_sum = 0.0;
+  double last_ratio = 0.0;
+  double last_change = 0.0;
+  int turns = 0;
+  const ExactChain& chain = run.chain();
   for (auto _ : state) {
     const auto result = run.Step(dt, with_contacts);
     solves += result.contact_solves;
-    benchmark::DoNotOptimize(result);
+    const double ratio = chain.Tension(0) / chain.Tension(chain.size());
+    const double change = ratio - last_ratio;
+    if (change * last_change < 0.0) ++turns;
+    ratio_sum += ratio;
+    last_ratio = ratio;
+    last_change = change;
   }
-  const int n = run.chain().size();
-  state.counters["elements"] = n;
-  state.counters["solves_per_step"] =
-      static_cast<double>(solves) / static_cast<double>(state.iterations());
+  const auto steps = static_cast<double>(state.iterations());
+  state.counters["elements"] = chain.size();
+  state.counters["solves_per_step"] = static_cast<double>(solves) / steps;
   state.counters["rtf"] = benchmark::Counter(dt, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["ratio"] = ratio_sum / steps;
+  state.counters["capstan"] = std::exp(tether.friction * marsupial::bench::WrapScene::kPi);
+  state.counters["turning"] = static_cast<double>(turns) / steps;
 }
-BENCHMARK(BM_ExactChainWrap)->Arg(1)->Arg(0)->Iterations(2000)->Unit(benchmark::kMicrosecond);
+// The capstan test's scene (0.05 m voxels, friction 0.3, 0.15 m elements) first.
+BENCHMARK(BM_ExactChainWrap)
+    ->ArgsProduct({{1, 0}, {50, 100}, {3, 5}, {150, 100}})
+    ->Iterations(2000)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 #include "exact/coulomb_block.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -312,20 +313,23 @@ TEST(CoulombBlock, NoContactsGetNoImpulse) {
   EXPECT_EQ(impulse.size(), 0);
 }
 
-// Problems of 2 to 8 contacts: the solver must settle on most, obey Coulomb's law wherever it
-// does, and agree with Gauss-Seidel where the solution is unique (without friction).
+// Problems of 2 to kBlockContactsMax contacts (30 of each size up to 8, 10 of each larger): the
+// solver must settle on most, obey Coulomb's law wherever it does, and agree with Gauss-Seidel
+// where the solution is unique (without friction).
 void ExpectRandomBlocksSolved(double friction) {
+  constexpr int kSmall = 8;  // Contacts.
   std::mt19937 rng(2024);
-  int problems = 0;
-  int solved = 0;
+  std::array<int, 2> problems{};  // Of up to kSmall contacts, and of more.
+  std::array<int, 2> solved{};
   int converged = 0;  // By Gauss-Seidel.
   int compared = 0;
   int agreed = 0;
   int missed = 0;  // Unsettled where Gauss-Seidel converged.
   for (int contacts = 2; contacts <= kBlockContactsMax; ++contacts) {
-    for (int draw = 0; draw < 30; ++draw) {
+    const int size = contacts <= kSmall ? 0 : 1;
+    for (int draw = 0; draw < (size == 0 ? 30 : 10); ++draw) {
       const Block block = RandomBlock(contacts, &rng);
-      ++problems;
+      ++problems[size];
       BlockVector reference;
       const bool reference_converged = GaussSeidel(block, friction, 20000, &reference);
       if (reference_converged) {
@@ -340,7 +344,7 @@ void ExpectRandomBlocksSolved(double friction) {
         missed += reference_converged;
         continue;
       }
-      ++solved;
+      ++solved[size];
       EXPECT_TRUE(ObeysCoulomb(block, friction, impulse)) << Describe(block, friction, impulse);
       if (!reference_converged) continue;
       ++compared;
@@ -354,18 +358,22 @@ void ExpectRandomBlocksSolved(double friction) {
     }
   }
   std::printf(
-      "friction %.1f: solved %d of %d (Gauss-Seidel converged on %d, on %d the solver did not); "
-      "agreed with Gauss-Seidel on %d of %d\n",
+      "friction %.1f: solved %d of %d of 2-%d contacts and %d of %d of more (Gauss-Seidel "
+      "converged on %d, on %d the solver did not); agreed with Gauss-Seidel on %d of %d\n",
       friction,
-      solved,
-      problems,
+      solved[0],
+      problems[0],
+      kSmall,
+      solved[1],
+      problems[1],
       converged,
       missed,
       agreed,
       compared);
-  ::testing::Test::RecordProperty("solved", solved);
-  ::testing::Test::RecordProperty("problems", problems);
-  EXPECT_GE(solved, 0.9 * problems);
+  ::testing::Test::RecordProperty("solved_small", solved[0]);
+  ::testing::Test::RecordProperty("solved_large", solved[1]);
+  EXPECT_GE(solved[0], 0.9 * problems[0]);
+  EXPECT_GE(solved[1], 0.8 * problems[1]);
 }
 
 TEST(CoulombBlock, RandomFrictionlessBlocksMatchGaussSeidel) { ExpectRandomBlocksSolved(0.0); }

@@ -9,7 +9,7 @@
 namespace marsupial::sim {
 
 /// Most contacts a block holds.
-inline constexpr int kBlockContactsMax = 8;
+inline constexpr int kBlockContactsMax = 16;
 using BlockMatrix = Eigen::
     Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3 * kBlockContactsMax, 3 * kBlockContactsMax>;
 using BlockVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3 * kBlockContactsMax, 1>;

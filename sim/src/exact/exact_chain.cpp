@@ -37,7 +37,7 @@ constexpr double kContactSettledVelocity = 1e-3;
 // factor by which each block step must cut the velocity change for the mobility to be kept.
 constexpr int kGradientBeforeBlock = 4;
 constexpr double kBlockContraction = 0.1;
-constexpr int kBlockBuilds = 1;  // At most, per solve: 6 re-solves for each element.
+constexpr int kBlockBuilds = 2;  // At most, per solve: 6 re-solves for each element.
 
 // Transverse and axial inertia of a capsule of the given mass with a cylinder of `length`
 // (ODE's dMassSetCapsule scaled to the mass).
