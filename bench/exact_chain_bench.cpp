@@ -157,28 +157,20 @@ void BM_ExactChainWrap(benchmark::State& state) {
   const double dt = 0.001;
   for (int i = 0; i < 2500; ++i) run.Step(dt, with_contacts);
   long long solves = 0;
-  double ratio_sum = 0.0;
-  double last_ratio = 0.0;
-  double last_change = 0.0;
-  int turns = 0;
+  marsupial::bench::RatioTrace ratio;
   const ExactChain& chain = run.chain();
   for (auto _ : state) {
     const auto result = run.Step(dt, with_contacts);
     solves += result.contact_solves;
-    const double ratio = chain.Tension(0) / chain.Tension(chain.size());
-    const double change = ratio - last_ratio;
-    if (change * last_change < 0.0) ++turns;
-    ratio_sum += ratio;
-    last_ratio = ratio;
-    last_change = change;
+    ratio.Add(chain.Tension(0) / chain.Tension(chain.size()));
   }
   const auto steps = static_cast<double>(state.iterations());
   state.counters["elements"] = chain.size();
   state.counters["solves_per_step"] = static_cast<double>(solves) / steps;
   state.counters["rtf"] = benchmark::Counter(dt, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["ratio"] = ratio_sum / steps;
+  state.counters["ratio"] = ratio.mean();
   state.counters["capstan"] = std::exp(tether.friction * marsupial::bench::WrapScene::kPi);
-  state.counters["turning"] = static_cast<double>(turns) / steps;
+  state.counters["turning"] = ratio.turning();
 }
 // The capstan test's scene (0.05 m voxels, friction 0.3, 0.15 m elements) first.
 BENCHMARK(BM_ExactChainWrap)

@@ -79,6 +79,30 @@ struct WrapScene {
   }
 };
 
+/// A tension ratio taken every step: its mean and the share of steps at which its change turned
+/// (a tension jumping up and down from step to step turns at nearly every other one).
+class RatioTrace {
+ public:
+  void Add(double ratio) {
+    const double change = ratio - last_;
+    if (count_ > 1 && change * last_change_ < 0.0) ++turns_;
+    sum_ += ratio;
+    ++count_;
+    last_ = ratio;
+    last_change_ = change;
+  }
+  int count() const { return count_; }
+  double mean() const { return sum_ / count_; }
+  double turning() const { return static_cast<double>(turns_) / count_; }
+
+ private:
+  double sum_ = 0.0;
+  double last_ = 0.0;
+  double last_change_ = 0.0;
+  int count_ = 0;
+  int turns_ = 0;
+};
+
 /// The scene's tether of `tether`'s elements stepped with its ends at a fixed step.
 class WrapRun {
  public:

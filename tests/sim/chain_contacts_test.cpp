@@ -150,7 +150,8 @@ TEST(ChainContacts, AnElementAcrossTwoCubesIsHeldAtBothUnlessOneIsClearlyNearer)
     std::vector<double> along;  // Of the middle element's contacts, from its centre along +x [m].
     for (const ChainContact& c : contacts) {
       ASSERT_EQ(c.element_from_b, 1) << "raised " << raised;
-      EXPECT_NEAR((c.n_W - Vector3d::UnitZ()).norm(), 0.0, 0.2);
+      // Square to the axis, which rises `raised` over the element's 0.5 m.
+      EXPECT_NEAR((c.n_W - Vector3d(-raised, 0.0, 0.5).normalized()).norm(), 0.0, 1e-9);
       along.push_back(c.s * (chain.axis(1).x() > 0.0 ? 1.0 : -1.0));
     }
     std::sort(along.begin(), along.end());

@@ -64,32 +64,19 @@ TEST(ExactTetherContacts, TetherSlidingAroundAVoxelColumnFollowsTheCapstanEquati
   const ExactChain& chain = run.chain();
   const double dt = 0.001;
   double deepest = 0.0;  // Most negative capsule gap to a cube [m].
-  double ratio_sum = 0.0;
   double capstan_sum = 0.0;
   double angle_sum = 0.0;
   int samples = 0;
   const double end_s = 6.0;
   const int steps = static_cast<int>(std::round(end_s / dt));
-  long long sliding_solves = 0;  // Contact re-solves while the tether slides.
-  int ratio_steps = 0;
-  int turns = 0;  // Steps at which the tension ratio's change turned.
-  double last_ratio = 0.0;
-  double last_change = 0.0;
+  long long sliding_solves = 0;   // Contact re-solves while the tether slides.
+  bench::RatioTrace ratio_trace;  // Every step of the last two seconds.
   for (int step = 1; step <= steps; ++step) {
     const ChainStepResult result = run.Step(dt, true);
     const double t = run.time();
     ASSERT_EQ(result.status, ChainStepStatus::kOk) << "t = " << t;
     if (t > scene.settle_s) sliding_solves += result.contact_solves;
-    // The tension ratio over the last two seconds, every step, and how often its change turns.
-    if (t > end_s - 2.0) {
-      const double ratio = chain.Tension(0) / chain.Tension(chain.size());
-      const double change = ratio - last_ratio;
-      if (ratio_steps > 1 && change * last_change < 0.0) ++turns;
-      ratio_sum += ratio;
-      ++ratio_steps;
-      last_ratio = ratio;
-      last_change = change;
-    }
+    if (t > end_s - 2.0) ratio_trace.Add(chain.Tension(0) / chain.Tension(chain.size()));
     if (step % 20 != 0) continue;
 
     // Penetration of every capsule into the exact voxel cubes, and which elements touch.
@@ -117,9 +104,9 @@ TEST(ExactTetherContacts, TetherSlidingAroundAVoxelColumnFollowsTheCapstanEquati
     ++samples;
   }
   ASSERT_GT(samples, 0);
-  ASSERT_GT(ratio_steps, 0);
-  const double ratio = ratio_sum / ratio_steps;
-  const double turning = static_cast<double>(turns) / ratio_steps;
+  ASSERT_GT(ratio_trace.count(), 0);
+  const double ratio = ratio_trace.mean();
+  const double turning = ratio_trace.turning();
   const double capstan_measured = capstan_sum / samples;
   const double capstan_ideal = std::exp(mu * kPi);
   RecordProperty("tension_ratio", std::to_string(ratio));

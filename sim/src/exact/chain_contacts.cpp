@@ -77,23 +77,10 @@ void SegmentBoxClosest(const Eigen::Vector3d& a,
 
 namespace {
 
-// Whether the point nearest to `p` of `box` lies on a face covered by a neighbouring voxel (or
-// on one of that face's edges): a point inside the obstacles' surface, whose nearest point on
-// the surface another cube gives.
-bool NearestOnCoveredFace(const ContactBox& box, const Eigen::Vector3d& p) {
-  if (box.covered == 0) return false;
-  const double half = 0.5 * box.size;
-  for (int axis = 0; axis < 3; ++axis) {
-    const double offset = p[axis] - box.centre[axis];
-    if ((offset < -half && box.Covered(2 * axis)) || (offset > half && box.Covered(2 * axis + 1)))
-      return true;
-  }
-  return false;
-}
-
 // Whether the segment [a, b] lies wholly beyond a face of the cube that a neighbouring voxel
-// covers, by more than `slack` [m]: every point of the cube nearest to it is on that face
-// (NearestOnCoveredFace), and stays there while no point of the segment moves farther.
+// covers, by more than `slack` [m]: every point of the cube nearest to it is on that face (or on
+// one of its edges), inside the obstacles' surface, whose nearest point another cube gives; it
+// stays so while no point of the segment moves farther than `slack`.
 bool BeyondCoveredFace(const ContactBox& box,
                        const Eigen::Vector3d& a,
                        const Eigen::Vector3d& b,
@@ -107,6 +94,11 @@ bool BeyondCoveredFace(const ContactBox& box,
       return true;
   }
   return false;
+}
+
+// Whether the point of `box` nearest to `p` lies on a covered face (or one of its edges).
+bool NearestOnCoveredFace(const ContactBox& box, const Eigen::Vector3d& p) {
+  return BeyondCoveredFace(box, p, p, 0.0);
 }
 
 // Whether the cube's uncovered faces lie across one axis at most: the inside of a flat face of
@@ -205,7 +197,7 @@ void KeepSupportContacts(std::size_t begin,
   };
   // Two supports of the segment, such as two corners under it: far apart along the axis and
   // within kEdge of each other's distance.
-  auto apart = [&](std::size_t c, std::size_t d) {
+  auto two_supports = [&](std::size_t c, std::size_t d) {
     return std::abs(all[c].s - all[d].s) >= kSupportSpacing &&
            std::abs(all[c].distance - all[d].distance) <= kEdge;
   };
@@ -219,7 +211,7 @@ void KeepSupportContacts(std::size_t begin,
     for (std::size_t d = begin; d < all.size() && (*kept)[c - begin]; ++d) {
       if (d == c || !same(c, d)) continue;
       if ((d < segment) == at_joint) {
-        if (nearer(d, c) && (at_joint || !apart(c, d))) (*kept)[c - begin] = 0;
+        if (nearer(d, c) && (at_joint || !two_supports(c, d))) (*kept)[c - begin] = 0;
       } else if (!at_joint && all[d].distance <= all[c].distance + kEdge) {
         (*kept)[c - begin] = 0;  // A joint holds this face: not an edge under the element.
       }

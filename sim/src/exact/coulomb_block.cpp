@@ -184,9 +184,10 @@ ContactRows RowsOf(const Problem& problem,
 // One Newton step on the contacts' equations for their states, solved for the unknowns their
 // coupled rows leave. False when the system is singular.
 bool NewtonStep(const Problem& problem, const CoulombStates& states, BlockVector* impulse) {
-  const auto& [w, e, normals, friction, tolerance] = problem;
+  const BlockMatrix& w = problem.w;
+  const std::vector<Vector3d>& normals = problem.normals;
   const auto m = static_cast<Eigen::Index>(normals.size());
-  const BlockVector u = e + w * *impulse;
+  const BlockVector u = problem.e + w * *impulse;
   std::array<ContactRows, kBlockContactsMax> equations;
   std::array<Eigen::Index, kBlockContactsMax + 1> start{};
   BlockVector offset(3 * m);

@@ -380,12 +380,11 @@ void LeftBlocks(int k,
 Vector3d FrictionDisc(const Vector3d& impulse, const Vector3d& normal, double friction) {
   const double along = impulse.dot(normal);
   if (!(along > 0.0)) return Vector3d::Zero();
-  const double pressing = along;
   Vector3d tangent = impulse - along * normal;
-  const double limit = friction * pressing;
+  const double limit = friction * along;
   const double norm = tangent.norm();
   if (norm > limit) tangent *= norm > 0.0 ? limit / norm : 0.0;
-  return pressing * normal + tangent;
+  return along * normal + tangent;
 }
 
 }  // namespace
